@@ -32,7 +32,9 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 fn profile(name: &str) -> Profile {
-    let dir = std::env::var("RAILFMU_DATA").map(PathBuf::from).unwrap_or_else(|_| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"));
+    let dir = std::env::var("RAILFMU_DATA")
+        .map(PathBuf::from)
+        .unwrap_or_else(|_| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"));
     read_profile(&dir.join("profiles").join(name), None).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
@@ -74,9 +76,13 @@ fn table_benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("contact/hertz");
     // Rolling-direction curvature 1/r of the wheel; lateral: wheel + rail.
     let (kx, ky) = (1.0 / row.r_left, (row.curvature_wheel_left + row.curvature_rail_left).max(1e-3));
-    g.bench_function("hertz from curvatures", |b| b.iter(|| hertz::hertz(black_box(kx), black_box(ky), black_box(50e3), 210e9, 0.28).unwrap()));
+    g.bench_function("hertz from curvatures", |b| {
+        b.iter(|| hertz::hertz(black_box(kx), black_box(ky), black_box(50e3), 210e9, 0.28).unwrap())
+    });
     g.bench_function("tabulated shape, load", |b| b.iter(|| black_box(&shape).load(black_box(50e3), e_star)));
-    g.bench_function("Kalker coefficients (ContactPatch::new)", |b| b.iter(|| ContactPatch::new(black_box(6e-3), black_box(4e-3), 82e9, 0.28).unwrap()));
+    g.bench_function("Kalker coefficients (ContactPatch::new)", |b| {
+        b.iter(|| ContactPatch::new(black_box(6e-3), black_box(4e-3), 82e9, 0.28).unwrap())
+    });
     g.finish();
 }
 

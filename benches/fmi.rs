@@ -115,7 +115,11 @@ fn bench_nonlinear(c: &mut Criterion) {
     use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput};
     let desc = coach_nonlinear();
     // B2: allocations per step of the simulation layer.
-    for (name, d) in [("linear wickens-three-axle", railfmu::vehicle::load("wickens-three-axle").unwrap()), ("linear manchester-coach", railfmu::vehicle::load("manchester-coach").unwrap()), ("nonlinear manchester-coach S1002/UIC60", desc.clone())] {
+    for (name, d) in [
+        ("linear wickens-three-axle", railfmu::vehicle::load("wickens-three-axle").unwrap()),
+        ("linear manchester-coach", railfmu::vehicle::load("manchester-coach").unwrap()),
+        ("nonlinear manchester-coach S1002/UIC60", desc.clone()),
+    ] {
         let mut sim = railfmu::simulation::Simulation::new(d).unwrap();
         sim.setup_experiment(Some(1e-6), 0.0).unwrap();
         sim.initialize().unwrap();

@@ -110,7 +110,13 @@ struct Description {
 fn parse_description(xml: &str) -> Result<Description, String> {
     use quick_xml::events::Event;
     let mut reader = quick_xml::Reader::from_str(xml);
-    let mut d = Description { model_name: String::new(), guid: String::new(), identifier: String::new(), variables: HashMap::new(), order: Vec::new() };
+    let mut d = Description {
+        model_name: String::new(),
+        guid: String::new(),
+        identifier: String::new(),
+        variables: HashMap::new(),
+        order: Vec::new(),
+    };
     let mut current: Option<(String, Variable)> = None;
     loop {
         let event = reader.read_event().map_err(|e| format!("modelDescription.xml: {e}"))?;
@@ -131,7 +137,10 @@ fn parse_description(xml: &str) -> Result<Description, String> {
         };
         let attr = |k: &str| -> Result<Option<String>, String> {
             match e.try_get_attribute(k) {
-                Ok(Some(a)) => a.normalized_value(quick_xml::XmlVersion::Implicit1_0).map(|v| Some(v.into_owned())).map_err(|err| format!("attribute {k}: {err}")),
+                Ok(Some(a)) => a
+                    .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                    .map(|v| Some(v.into_owned()))
+                    .map_err(|err| format!("attribute {k}: {err}")),
                 Ok(None) => Ok(None),
                 Err(err) => Err(format!("attribute {k}: {err}")),
             }
@@ -233,7 +242,10 @@ fn parse_args() -> Result<Options, String> {
 
 /// The FMI functions the host calls, resolved from the FMU's library.
 struct Fmi<'lib> {
-    instantiate: libloading::Symbol<'lib, unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Component>,
+    instantiate: libloading::Symbol<
+        'lib,
+        unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Component,
+    >,
     setup: libloading::Symbol<'lib, unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status>,
     enter_init: libloading::Symbol<'lib, unsafe extern "C" fn(Component) -> Status>,
     exit_init: libloading::Symbol<'lib, unsafe extern "C" fn(Component) -> Status>,
@@ -298,7 +310,9 @@ fn run(o: &Options, dir: &Path) -> Result<(), String> {
     let outputs: Vec<String> = if o.outputs.is_empty() {
         md.order
             .iter()
-            .filter(|n| md.variables[*n].causality == "output" && n.starts_with("wheelset[") && (n.ends_with("].y") || n.ends_with("].psi")))
+            .filter(|n| {
+                md.variables[*n].causality == "output" && n.starts_with("wheelset[") && (n.ends_with("].y") || n.ends_with("].psi"))
+            })
             .cloned()
             .collect()
     } else {

@@ -223,9 +223,7 @@ impl Parser<'_> {
                 let start = self.pos;
                 while self.pos < self.s.len() {
                     let c = self.s[self.pos];
-                    let exp_sign = (c == b'+' || c == b'-')
-                        && self.pos > start
-                        && matches!(self.s[self.pos - 1], b'e' | b'E');
+                    let exp_sign = (c == b'+' || c == b'-') && self.pos > start && matches!(self.s[self.pos - 1], b'e' | b'E');
                     if c.is_ascii_digit() || c == b'.' || c == b'e' || c == b'E' || exp_sign {
                         self.pos += 1;
                     } else {
@@ -240,9 +238,7 @@ impl Parser<'_> {
             }
             Some(c) if c.is_ascii_alphabetic() || c == b'_' => {
                 let start = self.pos;
-                while self.pos < self.s.len()
-                    && (self.s[self.pos].is_ascii_alphanumeric() || self.s[self.pos] == b'_')
-                {
+                while self.pos < self.s.len() && (self.s[self.pos].is_ascii_alphanumeric() || self.s[self.pos] == b'_') {
                     self.pos += 1;
                 }
                 Ok(Expr::Name(self.text[start..self.pos].to_string()))

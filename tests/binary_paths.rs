@@ -16,14 +16,13 @@ fn the_fmu_binary_holds_no_build_paths() {
     let root = env!("CARGO_MANIFEST_DIR");
     let lib = Path::new(root).join("target/release/librailfmu.so");
     let bytes = std::fs::read(&lib).unwrap_or_else(|e| panic!("{}: {e} (build with scripts/setup.sh first)", lib.display()));
-    let home = std::env::var("CARGO_HOME")
-        .ok()
-        .or_else(|| std::env::var("HOME").ok().map(|h| format!("{h}/.cargo")))
-        .expect("CARGO_HOME or HOME");
+    let home =
+        std::env::var("CARGO_HOME").ok().or_else(|| std::env::var("HOME").ok().map(|h| format!("{h}/.cargo"))).expect("CARGO_HOME or HOME");
     for needle in [root.to_string(), home] {
         let n = contains(&bytes, needle.as_bytes());
         assert_eq!(
-            n, 0,
+            n,
+            0,
             "{} holds {n} copies of the build path {needle}: build through scripts/setup.sh, which writes .cargo/config.toml with --remap-path-prefix",
             lib.display()
         );

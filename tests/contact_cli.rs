@@ -63,7 +63,10 @@ fn geometry_plot_is_written() {
 
 #[test]
 fn creep_json_and_law_errors() {
-    let out = railfmu(&["creep", "--law", "fastsim", "--normal", "50000", "--a", "0.006", "--b", "0.004", "--xi", "0.001", "--eta", "-0.0005", "--spin", "0.1", "--json"]);
+    let out = railfmu(&[
+        "creep", "--law", "fastsim", "--normal", "50000", "--a", "0.006", "--b", "0.004", "--xi", "0.001", "--eta", "-0.0005", "--spin",
+        "0.1", "--json",
+    ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in ["fx", "fy", "mz", "utilisation", "f11", "f22", "f23", "f33"] {

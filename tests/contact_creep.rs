@@ -30,7 +30,9 @@ fn laws() -> [CreepLaw; 3] {
 
 #[test]
 fn names_parse_and_unknown_names_list_the_allowed_ones() {
-    for (name, ok) in [("linear", true), ("shen-hedrick-elkins", true), ("polach", true), ("fastsim", true), ("FASTSIM", true), ("magic", false)] {
+    for (name, ok) in
+        [("linear", true), ("shen-hedrick-elkins", true), ("polach", true), ("fastsim", true), ("FASTSIM", true), ("magic", false)]
+    {
         let r = name.parse::<CreepLaw>();
         assert_eq!(r.is_ok(), ok, "{name}");
         if let Ok(l) = r {

@@ -34,7 +34,12 @@ fn nadal_limit_of_s1002_flange_contact_from_the_contact_search() {
     // new S1002 on the benchmark UIC60 flanges at about 70°.
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/profiles");
     let setup = ContactSetup { rail_rotation: 0.0, ..ContactSetup::default() };
-    let g = WheelsetGeometry::symmetric(&read_profile(&p.join("MBench_S1002_v3.prw"), None).unwrap(), &read_profile(&p.join("MBench_UIC60_v3.prr"), None).unwrap(), &setup).unwrap();
+    let g = WheelsetGeometry::symmetric(
+        &read_profile(&p.join("MBench_S1002_v3.prw"), None).unwrap(),
+        &read_profile(&p.join("MBench_UIC60_v3.prr"), None).unwrap(),
+        &setup,
+    )
+    .unwrap();
     let t = ContactTable::build(&g, &TableOptions { ymax: 0.008, step: 1e-4 }).unwrap();
     let delta = t.rows.iter().map(|r| r.delta_left).fold(0.0, f64::max);
     let q = nadal_limit(delta, 0.3);

@@ -110,9 +110,15 @@ fn doubling_the_default_grid_changes_the_forces_by_less_than_half_a_per_cent() {
     // rolling direction and one wide across it. Each doubling at least
     // roughly halves the change (first-order convergence).
     let cases = [
-        (ContactPatch::new(6e-3, 4e-3, 82e9, 0.28).unwrap(), CreepInput { xi_x: 1.5e-3, normal_force: 50e3, mu: 0.3, ..Default::default() }),
+        (
+            ContactPatch::new(6e-3, 4e-3, 82e9, 0.28).unwrap(),
+            CreepInput { xi_x: 1.5e-3, normal_force: 50e3, mu: 0.3, ..Default::default() },
+        ),
         (contact_example_patch(), contact_example_input()),
-        (ContactPatch::new(4e-3, 7e-3, 82e9, 0.28).unwrap(), CreepInput { xi_x: 8e-4, xi_y: 6e-4, spin: 0.3, normal_force: 60e3, mu: 0.3, ..Default::default() }),
+        (
+            ContactPatch::new(4e-3, 7e-3, 82e9, 0.28).unwrap(),
+            CreepInput { xi_x: 8e-4, xi_y: 6e-4, spin: 0.3, normal_force: 60e3, mu: 0.3, ..Default::default() },
+        ),
     ];
     let d = FastsimGrid::default();
     assert_eq!((d.nx, d.ny), (30, 30));

@@ -89,7 +89,9 @@ fn coned_wheel_conicity_is_the_cone_slope_at_the_contact_plane() {
     // harmonic linearisation and the Klingel wavelength both return the
     // slope of Δr/2: λ/(1 − r0λ/l) (Wickens eq 2.3.19), here for 1:40.
     let (lam, e, r0) = (0.025, 0.75, 0.45);
-    let g = WheelsetGeometry::symmetric(&Profile::coned_wheel(lam, 0.07).unwrap(), &Profile::flat_rail(0.06, 0.01).unwrap(), &cone_setup(e)).unwrap();
+    let g =
+        WheelsetGeometry::symmetric(&Profile::coned_wheel(lam, 0.07).unwrap(), &Profile::flat_rail(0.06, 0.01).unwrap(), &cone_setup(e))
+            .unwrap();
     let t = ContactTable::build(&g, &TableOptions { ymax: 0.006, step: 1e-4 }).unwrap();
     let expect = lam / (1.0 - r0 * lam / e);
     for a in [0.002, 0.003, 0.004] {

@@ -62,7 +62,12 @@ fn hertz_circle_and_scaling() {
     // check against an independent evaluation of K by numerical quadrature.
     let (amaj, bmin) = (c1.a.max(c1.b), c1.a.min(c1.b));
     let m = 1.0 - (bmin / amaj).powi(2);
-    let k: f64 = (0..20000).map(|i| (i as f64 + 0.5) * std::f64::consts::FRAC_PI_2 / 20000.0).map(|t| 1.0 / (1.0 - m * t.sin().powi(2)).sqrt()).sum::<f64>() * std::f64::consts::FRAC_PI_2 / 20000.0;
+    let k: f64 = (0..20000)
+        .map(|i| (i as f64 + 0.5) * std::f64::consts::FRAC_PI_2 / 20000.0)
+        .map(|t| 1.0 / (1.0 - m * t.sin().powi(2)).sqrt())
+        .sum::<f64>()
+        * std::f64::consts::FRAC_PI_2
+        / 20000.0;
     let delta = 3.0 * n * k / (2.0 * std::f64::consts::PI * amaj * es);
     assert!((c1.approach / delta - 1.0).abs() < 1e-8);
 }
@@ -275,7 +280,12 @@ fn c33_column_is_kalkers_as_two_public_tabulations_print_it() {
             assert!((rounded - printed).abs() < 1e-9, "row {}, ν = {nu}: table {c33}, printed {printed}", i + 1);
         }
         let c33 = kalker::coefficients(a, b, 0.25).unwrap().c33;
-        assert!((c33 - C33_NU025_THREE_FIGURES[i]).abs() < 1e-9, "row {}, ν = 0.25: table {c33}, printed {}", i + 1, C33_NU025_THREE_FIGURES[i]);
+        assert!(
+            (c33 - C33_NU025_THREE_FIGURES[i]).abs() < 1e-9,
+            "row {}, ν = 0.25: table {c33}, printed {}",
+            i + 1,
+            C33_NU025_THREE_FIGURES[i]
+        );
     }
 }
 

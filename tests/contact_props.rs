@@ -110,8 +110,15 @@ fn cone_table() -> &'static railfmu::contact::table::ContactTable {
     use railfmu::contact::{geometry::WheelsetGeometry, setup::*, table::*};
     static T: std::sync::OnceLock<ContactTable> = std::sync::OnceLock::new();
     T.get_or_init(|| {
-        let setup = ContactSetup { gauge: 1.5, gauge_depth: 0.005, rail_rotation: 0.0, wheel_spacing: WheelSpacing::TapeCircles { distance: 1.5 }, ..ContactSetup::default() };
-        let g = WheelsetGeometry::symmetric(&Profile::coned_wheel(0.05, 0.07).unwrap(), &Profile::flat_rail(0.06, 0.01).unwrap(), &setup).unwrap();
+        let setup = ContactSetup {
+            gauge: 1.5,
+            gauge_depth: 0.005,
+            rail_rotation: 0.0,
+            wheel_spacing: WheelSpacing::TapeCircles { distance: 1.5 },
+            ..ContactSetup::default()
+        };
+        let g = WheelsetGeometry::symmetric(&Profile::coned_wheel(0.05, 0.07).unwrap(), &Profile::flat_rail(0.06, 0.01).unwrap(), &setup)
+            .unwrap();
         ContactTable::build(&g, &TableOptions { ymax: 0.01, step: 2e-4 }).unwrap()
     })
 }

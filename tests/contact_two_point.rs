@@ -36,7 +36,11 @@ fn model() -> Option<(Assembly, NonlinearModel)> {
 /// table step: its second point exists only between two rows.)
 fn flange_jump(m: &NonlinearModel) -> f64 {
     let t = m.table().unwrap();
-    t.jumps.iter().find(|j| j.side == Side::Left && j.y > 0.0 && j.delta_below < 0.2 && j.delta_above > 0.2).expect("a jump to the flange root").y
+    t.jumps
+        .iter()
+        .find(|j| j.side == Side::Left && j.y > 0.0 && j.delta_below < 0.2 && j.delta_above > 0.2)
+        .expect("a jump to the flange root")
+        .y
 }
 
 /// Geometry (Wickens §2.3, Fig 2.6): approaching the jump the flange-side
@@ -68,7 +72,12 @@ fn table_gaps_close_at_the_jump_at_the_rate_the_contact_angles_give() {
             (p.flange.delta.tan() - p.tread.delta.tan()) * (1.0 + p.flange.r * roll) - (p.flange.axle_y - p.tread.axle_y) * roll
         };
         let expected = 0.5 * (first_order(&a) + first_order(&b));
-        eprintln!("{:.2} mm before the jump at {:.4} mm: gap {:.4e} m, closing rate {rate:.5}, first order {expected:.5}", (yj - node(i_jump - back)) * 1e3, yj * 1e3, b.flange.gap);
+        eprintln!(
+            "{:.2} mm before the jump at {:.4} mm: gap {:.4e} m, closing rate {rate:.5}, first order {expected:.5}",
+            (yj - node(i_jump - back)) * 1e3,
+            yj * 1e3,
+            b.flange.gap
+        );
         assert!((rate / expected - 1.0).abs() < 1e-3, "closing rate {rate} vs {expected}");
     }
 }

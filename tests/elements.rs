@@ -2,7 +2,7 @@
 //! series with a spring (relaxation, internal coordinate) and independently
 //! rotating wheels (Wickens §3.8).
 
-use railfmu::dynamics::{eigen, LinearModel};
+use railfmu::dynamics::{LinearModel, eigen};
 use railfmu::vehicle::{self, Assembly, Description};
 
 const WHEELSET: &str = include_str!("../src/vehicle/builtin/wickens-wheelset.toml");
@@ -46,9 +46,7 @@ fn series_spring_damper_gives_the_maxwell_roots() {
 
 #[test]
 fn series_stiffness_needs_a_damper() {
-    let text = format!(
-        "{WHEELSET}\n[[element]]\nname = \"bad\"\nkind = \"yaw\"\na = \"w1\"\nseries_stiffness = 1e5\n"
-    );
+    let text = format!("{WHEELSET}\n[[element]]\nname = \"bad\"\nkind = \"yaw\"\na = \"w1\"\nseries_stiffness = 1e5\n");
     let e = Description::from_toml(&text, "test").unwrap_err().to_string();
     assert!(e.contains("element[2] 'bad'.series_stiffness") && e.contains("damping > 0"), "{e}");
 }

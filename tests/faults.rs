@@ -31,9 +31,7 @@ fn refused_with(args: &Args, parts: &[&str]) {
     match instantiate(args) {
         Ok(_) => panic!("fmi2Instantiate should have refused ({parts:?})"),
         Err(log) => {
-            let m = log
-                .last()
-                .unwrap_or_else(|| panic!("NULL without a logged reason ({parts:?})"));
+            let m = log.last().unwrap_or_else(|| panic!("NULL without a logged reason ({parts:?})"));
             assert_eq!(m.status, ERROR, "{m:?}");
             assert_eq!(m.format, "%s");
             assert!(m.text.starts_with("fmi2Instantiate"), "{:?}", m.text);
@@ -51,32 +49,17 @@ fn three_axle() -> railfmu::vehicle::Description {
 #[test]
 fn a_missing_resource_file_gives_null_and_a_reason() {
     let fmu = Fmu::with_resource("missing", None, three_axle());
-    refused_with(
-        &Args::new(&fmu),
-        &["cannot read the vehicle description", "vehicle.toml"],
-    );
+    refused_with(&Args::new(&fmu), &["cannot read the vehicle description", "vehicle.toml"]);
 }
 
 #[test]
 fn a_corrupt_resource_file_gives_null_and_a_reason() {
     let good = three_axle().to_toml();
     let cases: Vec<(&str, String, &[&str])> = vec![
-        (
-            "garbage",
-            "\u{1}\u{2} this is [[ not toml".into(),
-            &["invalid vehicle description", "line"],
-        ),
+        ("garbage", "\u{1}\u{2} this is [[ not toml".into(), &["invalid vehicle description", "line"]),
         ("empty", String::new(), &["invalid vehicle description"]),
-        (
-            "truncated",
-            good[..good.len() / 2].to_string(),
-            &["invalid vehicle description"],
-        ),
-        (
-            "binary",
-            String::from_utf8_lossy(&[0xff, 0xfe, 0, 0, 0x80, 0x81]).into_owned(),
-            &["invalid vehicle description"],
-        ),
+        ("truncated", good[..good.len() / 2].to_string(), &["invalid vehicle description"]),
+        ("binary", String::from_utf8_lossy(&[0xff, 0xfe, 0, 0, 0x80, 0x81]).into_owned(), &["invalid vehicle description"]),
     ];
     for (label, text, parts) in cases {
         let fmu = Fmu::with_resource(label, Some(&text), three_axle());
@@ -84,11 +67,7 @@ fn a_corrupt_resource_file_gives_null_and_a_reason() {
     }
     // Not UTF-8 at all: the read fails.
     let fmu = Fmu::with_resource("not-utf8", None, three_axle());
-    std::fs::write(
-        fmu.resources().join("vehicle.toml"),
-        [0xffu8, 0xfe, 0xfd, b'\n'],
-    )
-    .unwrap();
+    std::fs::write(fmu.resources().join("vehicle.toml"), [0xffu8, 0xfe, 0xfd, b'\n']).unwrap();
     refused_with(&Args::new(&fmu), &["vehicle.toml"]);
 }
 
@@ -101,10 +80,7 @@ fn a_tampered_resource_file_is_refused_by_its_guid() {
     tampered.set("kyd", 0.123e6).unwrap();
     let fmu = Fmu::with_resource("tampered", Some(&tampered.to_toml()), desc.clone());
     assert_eq!(fmu.guid, desc.guid());
-    refused_with(
-        &Args::new(&fmu),
-        &["fmuGUID", &desc.guid(), "does not match", &tampered.guid()],
-    );
+    refused_with(&Args::new(&fmu), &["fmuGUID", &desc.guid(), "does not match", &tampered.guid()]);
     // An invalid value in an otherwise well-formed file: the field is named.
     let text = desc.to_toml().replacen("value = 0.7", "value = -0.7", 1);
     assert_ne!(text, desc.to_toml(), "the test edits a value");
@@ -117,14 +93,7 @@ fn a_guid_mismatch_gives_null_and_both_guids() {
     let fmu = Fmu::new("wickens-three-axle");
     let mut args = Args::new(&fmu);
     args.guid = Some("{00000000-0000-0000-0000-000000000000}".into());
-    refused_with(
-        &args,
-        &[
-            "fmuGUID {00000000-0000-0000-0000-000000000000}",
-            &fmu.guid,
-            "does not match",
-        ],
-    );
+    refused_with(&args, &["fmuGUID {00000000-0000-0000-0000-000000000000}", &fmu.guid, "does not match"]);
     let other = Fmu::new("wickens-wheelset");
     args.guid = Some(other.guid.clone());
     refused_with(&args, &[&other.guid, &fmu.guid]);
@@ -135,31 +104,16 @@ fn a_guid_mismatch_gives_null_and_both_guids() {
 #[test]
 fn unusable_resource_locations_give_null_and_a_reason() {
     let fmu = Fmu::new("wickens-three-axle");
-    let nowhere = format!(
-        "file://{}",
-        percent_encode("/nonexistent/railfmu/resources")
-    );
+    let nowhere = format!("file://{}", percent_encode("/nonexistent/railfmu/resources"));
     let file_as_dir = format!("{}/vehicle.toml", fmu.uri()); // a file, used as the folder
     let cases: Vec<(String, &[&str])> = vec![
-        (
-            "http://example.com/resources".into(),
-            &["fmuResourceLocation"],
-        ),
-        (
-            "file://otherhost/tmp/resources".into(),
-            &["fmuResourceLocation"],
-        ),
+        ("http://example.com/resources".into(), &["fmuResourceLocation"]),
+        ("file://otherhost/tmp/resources".into(), &["fmuResourceLocation"]),
         ("resources".into(), &["fmuResourceLocation"]),
         ("".into(), &["fmuResourceLocation"]),
         ("file:///tmp/%zz".into(), &["fmuResourceLocation"]),
         ("file:///tmp/%00x".into(), &["fmuResourceLocation"]),
-        (
-            nowhere,
-            &[
-                "cannot read the vehicle description",
-                "/nonexistent/railfmu/resources",
-            ],
-        ),
+        (nowhere, &["cannot read the vehicle description", "/nonexistent/railfmu/resources"]),
         (file_as_dir, &["cannot read the vehicle description"]),
     ];
     for (uri, parts) in cases {
@@ -185,11 +139,7 @@ fn outputs(fmu: &Fmu) -> (Vec<Vr>, Vec<Vr>) {
     use railfmu::simulation::{Causality, VarType};
     let sim = railfmu::simulation::Simulation::new(fmu.desc.clone()).unwrap();
     let of = |t: VarType| -> Vec<Vr> {
-        sim.variables()
-            .iter()
-            .filter(|v| v.causality == Causality::Output && v.var_type == t)
-            .map(|v| v.vr)
-            .collect()
+        sim.variables().iter().filter(|v| v.causality == Causality::Output && v.var_type == t).map(|v| v.vr).collect()
     };
     (of(VarType::Real), of(VarType::Boolean))
 }
@@ -199,15 +149,8 @@ fn outputs(fmu: &Fmu) -> (Vec<Vr>, Vec<Vr>) {
 /// value). Returns the Booleans.
 fn finite_outputs(s: &Slave, (reals, booleans): &(Vec<Vr>, Vec<Vr>), what: &str) -> Vec<bool> {
     let v = s.reals(reals);
-    assert!(
-        v.iter().all(|x| x.is_finite()),
-        "{what}: non-finite output {v:?}"
-    );
-    if booleans.is_empty() {
-        Vec::new()
-    } else {
-        s.booleans(booleans)
-    }
+    assert!(v.iter().all(|x| x.is_finite()), "{what}: non-finite output {v:?}");
+    if booleans.is_empty() { Vec::new() } else { s.booleans(booleans) }
 }
 
 /// Far above V_B the linear model diverges: the step where a lateral
@@ -216,17 +159,13 @@ fn finite_outputs(s: &Slave, (reals, booleans): &(Vec<Vr>, Vec<Vr>), what: &str)
 #[test]
 fn a_diverging_vehicle_ends_with_discard_terminated_and_finite_outputs() {
     let mut desc = three_axle();
-    desc.apply_settings(&["kt=0.1e6".into(), "kyd=0.1e6".into()])
-        .unwrap();
+    desc.apply_settings(&["kt=0.1e6".into(), "kyd=0.1e6".into()]).unwrap();
     let fmu = Fmu::with_resource("diverge", Some(&desc.to_toml()), desc);
     let outs = outputs(&fmu);
     assert!(outs.1.is_empty(), "the linear model has no Boolean output");
     for (speed, h) in [(150.0, H), (150.0, 0.05), (400.0, 0.2)] {
         let s = Slave::new(&fmu, "diverge");
-        s.init(
-            &[(fmu.vr("V"), speed), (fmu.vr("wheelset[1].y_start"), 0.005)],
-            None,
-        );
+        s.init(&[(fmu.vr("V"), speed), (fmu.vr("wheelset[1].y_start"), 0.005)], None);
         let mut t = 0.0;
         let status = loop {
             let st = s.do_step(t, h);
@@ -237,14 +176,7 @@ fn a_diverging_vehicle_ends_with_discard_terminated_and_finite_outputs() {
             t += h;
         };
         assert_eq!(status, DISCARD, "V = {speed} m/s, h = {h}: diverges");
-        s.log.expect_last(
-            DISCARD,
-            &[
-                "fmi2DoStep",
-                "the simulation cannot go on",
-                "fmi2Terminated",
-            ],
-        );
+        s.log.expect_last(DISCARD, &["fmi2DoStep", "the simulation cannot go on", "fmi2Terminated"]);
         assert_eq!(s.boolean_status(TERMINATED), (OK, 1));
         assert_eq!(s.terminate(), OK);
         finite_outputs(&s, &outs, "after fmi2Terminate");
@@ -264,10 +196,8 @@ fn a_diverging_vehicle_ends_with_discard_terminated_and_finite_outputs() {
 #[test]
 fn a_lifting_wheel_ends_with_discard_and_an_earlier_state_runs_on() {
     let mut desc = railfmu::vehicle::load("wickens-two-axle").unwrap();
-    desc.contact = Some(railfmu::vehicle::ContactSpec {
-        load_height: Some(1.8),
-        ..railfmu::vehicle::ContactSpec::coned("shen-hedrick-elkins")
-    });
+    desc.contact =
+        Some(railfmu::vehicle::ContactSpec { load_height: Some(1.8), ..railfmu::vehicle::ContactSpec::coned("shen-hedrick-elkins") });
     let fmu = Fmu::with_resource("lift", Some(&desc.to_toml()), desc);
     let outs = outputs(&fmu);
     assert_eq!(outs.1.len(), 4, "two flange flags per wheelset");
@@ -293,16 +223,7 @@ fn a_lifting_wheel_ends_with_discard_and_an_earlier_state_runs_on() {
     }
     assert_eq!(status, DISCARD, "the inner wheel lifts before t = 4 s");
     assert!(t > 1.0, "the lift comes after the saved state (t = {t} s)");
-    let m = s.log.expect_last(
-        DISCARD,
-        &[
-            "fmi2DoStep",
-            "the simulation cannot go on",
-            "wheel lift",
-            "left wheel",
-            "fmi2Terminated",
-        ],
-    );
+    let m = s.log.expect_last(DISCARD, &["fmi2DoStep", "the simulation cannot go on", "wheel lift", "left wheel", "fmi2Terminated"]);
     assert!(m.text.contains("vertical load"), "{:?}", m.text);
     assert_eq!(s.boolean_status(TERMINATED), (OK, 1));
     finite_outputs(&s, &outs, "after the lift");
@@ -312,31 +233,12 @@ fn a_lifting_wheel_ends_with_discard_and_an_earlier_state_runs_on() {
     assert_eq!(s.set_real(&[curvature], &[kappa(1.0)]), OK);
     for k in 100..300 {
         let t = k as f64 * h;
-        assert_eq!(
-            s.do_step(t, h),
-            OK,
-            "t = {t} s after the restore: {:?}",
-            s.log.all().last()
-        );
+        assert_eq!(s.do_step(t, h), OK, "t = {t} s after the restore: {:?}", s.log.all().last());
     }
-    let q = s.reals(&[
-        fmu.vr("wheelset[1].left.Q"),
-        fmu.vr("wheelset[1].right.Q"),
-        fmu.vr("W"),
-    ]);
+    let q = s.reals(&[fmu.vr("wheelset[1].left.Q"), fmu.vr("wheelset[1].right.Q"), fmu.vr("W")]);
     // Weight transfer onto the outer (right) wheel of the left curve, the axle load kept.
-    assert!(
-        q[1] > q[0] && q[0] > 0.0,
-        "Q left {} N, right {} N",
-        q[0],
-        q[1]
-    );
-    assert!(
-        (q[0] + q[1] - q[2]).abs() <= 1e-6 * q[2],
-        "Q_L + Q_R = {} N, W = {} N",
-        q[0] + q[1],
-        q[2]
-    );
+    assert!(q[1] > q[0] && q[0] > 0.0, "Q left {} N, right {} N", q[0], q[1]);
+    assert!((q[0] + q[1] - q[2]).abs() <= 1e-6 * q[2], "Q_L + Q_R = {} N, W = {} N", q[0] + q[1], q[2]);
     finite_outputs(&s, &outs, "after the restore");
     assert_eq!(s.free_state(&mut saved), OK);
     assert_eq!(s.terminate(), OK);
@@ -354,13 +256,8 @@ fn scratch(label: &str) -> PathBuf {
 }
 
 fn entries(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .map(|r| {
-            r.flatten()
-                .map(|e| e.file_name().to_string_lossy().into_owned())
-                .collect()
-        })
-        .unwrap_or_default();
+    let mut v: Vec<String> =
+        std::fs::read_dir(dir).map(|r| r.flatten().map(|e| e.file_name().to_string_lossy().into_owned()).collect()).unwrap_or_default();
     v.sort();
     v
 }
@@ -368,11 +265,7 @@ fn entries(dir: &Path) -> Vec<String> {
 /// The library to package: any readable file will do for a failed write.
 fn library() -> PathBuf {
     let p = library_path();
-    if p.exists() {
-        p
-    } else {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml")
-    }
+    if p.exists() { p } else { PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml") }
 }
 
 fn set_mode(p: &Path, mode: u32) {
@@ -392,9 +285,7 @@ fn a_failed_export_leaves_no_partial_file() {
     let _ = std::fs::remove_file(ro.join("probe"));
     let r = railfmu::export::write_fmu(&desc, &lib, &ro.join("v.fmu"));
     if root_like {
-        eprintln!(
-            "running with write access despite mode 0o555 (root): the read-only case is replaced by the ones below"
-        );
+        eprintln!("running with write access despite mode 0o555 (root): the read-only case is replaced by the ones below");
         if let Ok(e) = r {
             std::fs::remove_file(e.path).unwrap();
         }
@@ -402,28 +293,19 @@ fn a_failed_export_leaves_no_partial_file() {
         let e = r.expect_err("a read-only folder");
         assert!(e.to_string().contains("cannot write"), "{e}");
     }
-    assert_eq!(
-        entries(&ro),
-        Vec::<String>::new(),
-        "nothing left in the read-only folder"
-    );
+    assert_eq!(entries(&ro), Vec::<String>::new(), "nothing left in the read-only folder");
     set_mode(&ro, 0o755);
 
     // 2. The parent is a regular file.
     let d = scratch("notdir");
     std::fs::write(d.join("plain"), b"not a folder").unwrap();
-    let e = railfmu::export::write_fmu(&desc, &lib, &d.join("plain").join("v.fmu"))
-        .expect_err("parent is a file");
-    assert!(
-        e.to_string().contains("cannot write") && e.to_string().contains("v.fmu"),
-        "{e}"
-    );
+    let e = railfmu::export::write_fmu(&desc, &lib, &d.join("plain").join("v.fmu")).expect_err("parent is a file");
+    assert!(e.to_string().contains("cannot write") && e.to_string().contains("v.fmu"), "{e}");
     assert_eq!(entries(&d), ["plain"]);
     assert_eq!(std::fs::read(d.join("plain")).unwrap(), b"not a folder");
 
     // 3. Under /proc: no file can be created there, not even by root.
-    let e = railfmu::export::write_fmu(&desc, &lib, Path::new("/proc/self/railfmu-fault.fmu"))
-        .expect_err("/proc");
+    let e = railfmu::export::write_fmu(&desc, &lib, Path::new("/proc/self/railfmu-fault.fmu")).expect_err("/proc");
     assert!(e.to_string().contains("cannot write"), "{e}");
     assert!(!Path::new("/proc/self/railfmu-fault.fmu").exists());
 
@@ -431,16 +313,14 @@ fn a_failed_export_leaves_no_partial_file() {
     //    complete when the rename fails, and must be removed.
     let d = scratch("rename");
     std::fs::create_dir_all(d.join("v.fmu").join("inside")).unwrap();
-    let e = railfmu::export::write_fmu(&desc, &lib, &d.join("v.fmu"))
-        .expect_err("rename onto a folder");
+    let e = railfmu::export::write_fmu(&desc, &lib, &d.join("v.fmu")).expect_err("rename onto a folder");
     assert!(e.to_string().contains("cannot write"), "{e}");
     assert_eq!(entries(&d), ["v.fmu"], "no temporary file left beside it");
     assert_eq!(entries(&d.join("v.fmu")), ["inside"]);
 
     // 5. An unreadable library: nothing is created.
     let d = scratch("nolib");
-    let e = railfmu::export::write_fmu(&desc, &d.join("missing.so"), &d.join("v.fmu"))
-        .expect_err("no library");
+    let e = railfmu::export::write_fmu(&desc, &d.join("missing.so"), &d.join("v.fmu")).expect_err("no library");
     assert!(e.to_string().contains("cannot read the FMU library"), "{e}");
     assert_eq!(entries(&d), Vec::<String>::new());
 
@@ -476,21 +356,10 @@ fn an_export_that_hits_a_size_limit_leaves_nothing() {
         library().display(),
         out.display()
     );
-    let r = std::process::Command::new("sh")
-        .arg("-c")
-        .arg(&script)
-        .output()
-        .expect("sh runs");
+    let r = std::process::Command::new("sh").arg("-c").arg(&script).output().expect("sh runs");
     let stderr = String::from_utf8_lossy(&r.stderr);
-    assert!(
-        !r.status.success(),
-        "an FMU of several MB cannot be written under a 64 KiB limit: {stderr}"
-    );
+    assert!(!r.status.success(), "an FMU of several MB cannot be written under a 64 KiB limit: {stderr}");
     assert!(stderr.contains("cannot write"), "{stderr}");
-    assert_eq!(
-        entries(&d),
-        Vec::<String>::new(),
-        "nothing left behind: {stderr}"
-    );
+    assert_eq!(entries(&d), Vec::<String>::new(), "nothing left behind: {stderr}");
     let _ = std::fs::remove_dir_all(d);
 }

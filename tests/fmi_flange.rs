@@ -53,34 +53,21 @@ struct Vars {
 impl Vars {
     fn new(fmu: &Fmu, s: &Slave) -> Vars {
         let sim = Simulation::new(fmu.desc.clone()).unwrap();
-        let booleans: Vec<&str> = sim
-            .variables()
-            .iter()
-            .filter(|v| v.var_type == VarType::Boolean)
-            .map(|v| v.name.as_str())
-            .collect();
+        let booleans: Vec<&str> = sim.variables().iter().filter(|v| v.var_type == VarType::Boolean).map(|v| v.name.as_str()).collect();
         let mut names = Vec::new();
         for k in 1..=3 {
             for (side, _) in SIDES {
                 names.push(format!("wheelset[{k}].{side}.flange"));
             }
         }
-        assert_eq!(
-            booleans, names,
-            "the Boolean variables are exactly the six flange flags, in table order"
-        );
-        let per_wheel = |q: &str| -> Vec<Vr> {
-            (1..=3)
-                .flat_map(|k| SIDES.map(|(side, _)| fmu.vr(&format!("wheelset[{k}].{side}.{q}"))))
-                .collect()
-        };
+        assert_eq!(booleans, names, "the Boolean variables are exactly the six flange flags, in table order");
+        let per_wheel =
+            |q: &str| -> Vec<Vr> { (1..=3).flat_map(|k| SIDES.map(|(side, _)| fmu.vr(&format!("wheelset[{k}].{side}.{q}")))).collect() };
         let p = s.reals(&[fmu.vr("delta0"), fmu.vr("epsilon"), fmu.vr("l")]);
         Vars {
             flags: per_wheel("flange"),
             deltas: per_wheel("delta"),
-            ys: (1..=3)
-                .map(|k| fmu.vr(&format!("wheelset[{k}].y")))
-                .collect(),
+            ys: (1..=3).map(|k| fmu.vr(&format!("wheelset[{k}].y"))).collect(),
             y0: fmu.vr("track.y0"),
             kappa: fmu.vr("track.curvature"),
             clearance: fmu.desc.contact.as_ref().unwrap().flange_clearance,
@@ -114,12 +101,7 @@ impl Vars {
         for (j, (side, sigma)) in SIDES.into_iter().enumerate() {
             let towards_rail = sigma * (y1 - y0);
             if (towards_rail - self.clearance).abs() > 1e-12 {
-                assert_eq!(
-                    flags[j],
-                    towards_rail > self.clearance,
-                    "{at}: leading wheelset, {side}: y − y0 = {:.3} mm",
-                    (y1 - y0) * 1e3
-                );
+                assert_eq!(flags[j], towards_rail > self.clearance, "{at}: leading wheelset, {side}: y − y0 = {:.3} mm", (y1 - y0) * 1e3);
             }
         }
         flags
@@ -129,12 +111,7 @@ impl Vars {
 /// Steps from `t` by `n` steps of H, calling `each` after every step.
 fn steps(s: &Slave, t: &mut f64, n: usize, mut each: impl FnMut(f64)) {
     for _ in 0..n {
-        assert_eq!(
-            s.do_step(*t, H),
-            OK,
-            "step at t = {t}: {:?}",
-            s.log.all().last()
-        );
+        assert_eq!(s.do_step(*t, H), OK, "step at t = {t}: {:?}", s.log.all().last());
         *t += H;
         each(*t);
     }
@@ -146,23 +123,13 @@ fn steps(s: &Slave, t: &mut f64, n: usize, mut each: impl FnMut(f64)) {
 fn on_a_straight_track_no_wheel_is_in_flange_contact() {
     let fmu = nonlinear_fmu("flange-straight");
     let s = Slave::new(&fmu, "straight");
-    s.init(
-        &[(fmu.vr("V"), 30.0), (fmu.vr("wheelset[1].y_start"), 0.003)],
-        None,
-    );
+    s.init(&[(fmu.vr("V"), 30.0), (fmu.vr("wheelset[1].y_start"), 0.003)], None);
     let v = Vars::new(&fmu, &s);
-    assert_eq!(
-        v.checked_flags(&s, 0.0, "after fmi2ExitInitializationMode"),
-        vec![false; 6]
-    );
+    assert_eq!(v.checked_flags(&s, 0.0, "after fmi2ExitInitializationMode"), vec![false; 6]);
     let mut t = 0.0;
     let mut peak = 0.0f64;
     steps(&s, &mut t, 2000, |t| {
-        assert_eq!(
-            v.checked_flags(&s, 0.0, &format!("t = {t:.3} s")),
-            vec![false; 6],
-            "t = {t}"
-        );
+        assert_eq!(v.checked_flags(&s, 0.0, &format!("t = {t:.3} s")), vec![false; 6], "t = {t}");
         peak = s.reals(&v.ys).iter().fold(peak, |m, y| m.max(y.abs()));
     });
     // The check above was not vacuous: the wheelsets moved, within the clearance.
@@ -187,21 +154,12 @@ fn an_alignment_step_puts_the_wheel_on_the_far_side_into_flange_contact() {
     s.init(&[(fmu.vr("V"), speed)], None);
     let v = Vars::new(&fmu, &s);
     let mut t = 0.0;
-    steps(&s, &mut t, 100, |t| {
-        assert_eq!(
-            v.checked_flags(&s, 0.0, &format!("t = {t:.3} s")),
-            vec![false; 6]
-        )
-    });
+    steps(&s, &mut t, 100, |t| assert_eq!(v.checked_flags(&s, 0.0, &format!("t = {t:.3} s")), vec![false; 6]));
     let step = 0.010;
     assert_eq!(s.set_real(&[v.y0], &[step]), OK);
     // Read before stepping: the leading wheelset sees the new input at once.
     let now = v.checked_flags(&s, step, "just after the step input");
-    assert_eq!(
-        now,
-        [false, true, false, false, false, false],
-        "only the leading wheelset's right wheel"
-    );
+    assert_eq!(now, [false, true, false, false, false, false], "only the leading wheelset's right wheel");
     steps(&s, &mut t, 1, |_| {});
     let after = v.checked_flags(&s, step, "one step after the input");
     assert_eq!(after, [false, true, false, false, false, false]);
@@ -215,10 +173,7 @@ fn an_alignment_step_puts_the_wheel_on_the_far_side_into_flange_contact() {
     });
     eprintln!("steps in flange contact per wheel after the step: {count:?}");
     // Not vacuous: the leader's flags were both true at times, and false.
-    assert!(
-        count[0] > 0 && count[1] > 0 && count[0] + count[1] < 1200,
-        "{count:?}"
-    );
+    assert!(count[0] > 0 && count[1] > 0 && count[0] + count[1] < 1200, "{count:?}");
     s.log.assert_formats();
 }
 
@@ -236,26 +191,16 @@ fn in_a_tight_curve_the_outer_wheel_is_in_flange_contact() {
     steps(&s, &mut t, 4000, |t| {
         let f = v.checked_flags(&s, 0.0, &format!("t = {t:.3} s"));
         if t > 2.0 {
-            assert!(
-                !f[0] && !f[2] && !f[4],
-                "t = {t}: an inner wheel in flange contact: {f:?}"
-            );
+            assert!(!f[0] && !f[2] && !f[4], "t = {t}: an inner wheel in flange contact: {f:?}");
         }
     });
     let end = v.checked_flags(&s, 0.0, "end of the curve run");
     let ys = s.reals(&v.ys);
-    eprintln!(
-        "steady curving at R = 150 m, 10 m/s: y = {:?} mm, flags {end:?}",
-        ys.iter().map(|y| y * 1e3).collect::<Vec<_>>()
-    );
+    eprintln!("steady curving at R = 150 m, 10 m/s: y = {:?} mm, flags {end:?}", ys.iter().map(|y| y * 1e3).collect::<Vec<_>>());
     // Pure rolling would need y = −r0·l·κ/λ = −19.6 mm, beyond the
     // flangeway: every wheelset runs against its outer flange.
     assert!(ys.iter().all(|&y| y < -v.clearance), "y = {ys:?}");
-    assert_eq!(
-        end,
-        [false, true, false, true, false, true],
-        "outer (right) wheels only"
-    );
+    assert_eq!(end, [false, true, false, true, false, true], "outer (right) wheels only");
 }
 
 /// The flags are part of the FMU state: restored by fmi2SetFMUstate, also
@@ -282,10 +227,7 @@ fn the_fmu_state_round_trip_keeps_the_flags() {
     while s.booleans(&v.flags)[1] {
         steps(&s, &mut t, 1, |_| {});
         n += 1;
-        assert!(
-            n < 500,
-            "the leading wheelset stays in flange contact for 0.5 s"
-        );
+        assert!(n < 500, "the leading wheelset stays in flange contact for 0.5 s");
     }
     assert_ne!(s.booleans(&v.flags), saved_flags);
     assert_eq!(s.set_state(state), OK);
@@ -296,11 +238,7 @@ fn the_fmu_state_round_trip_keeps_the_flags() {
     let mut copy: FmuState = null_mut();
     assert_eq!(other.deserialize(&blob, &mut copy), OK);
     assert_eq!(other.set_state(copy), OK);
-    assert_eq!(
-        other.booleans(&v.flags),
-        saved_flags,
-        "after deserialising in another instance"
-    );
+    assert_eq!(other.booleans(&v.flags), saved_flags, "after deserialising in another instance");
     // And both continue alike from there.
     let (mut ta, mut tb) = (t_saved, t_saved);
     for _ in 0..100 {
@@ -325,10 +263,7 @@ fn boolean_references_are_checked_like_real_ones() {
     let y = fmu.vr("wheelset[1].y");
     // Before initialisation nothing can be read (as for fmi2GetReal).
     assert_eq!(s.get_boolean(&[flag]).0, ERROR);
-    s.log.expect_last(
-        ERROR,
-        &["fmi2GetBoolean", "not allowed in state instantiated"],
-    );
+    s.log.expect_last(ERROR, &["fmi2GetBoolean", "not allowed in state instantiated"]);
     assert_eq!(s.reset(), OK);
     s.init(&[], None);
     assert_eq!(s.booleans(&[flag, flag]), [false, false]);
@@ -342,74 +277,29 @@ fn boolean_references_are_checked_like_real_ones() {
         s.init(&[], None);
     };
     let (st, w) = s.get_boolean(&[flag, y]);
-    refused(
-        st,
-        Some(w),
-        &[
-            "fmi2GetBoolean",
-            &format!("value reference {y} is 'wheelset[1].y', a Real variable, not a Boolean one"),
-        ],
-    );
+    refused(st, Some(w), &["fmi2GetBoolean", &format!("value reference {y} is 'wheelset[1].y', a Real variable, not a Boolean one")]);
     let (st, w) = s.get_boolean(&[flag, 77_777]);
-    refused(
-        st,
-        Some(w),
-        &["fmi2GetBoolean", "unknown value reference 77777", "Boolean"],
-    );
+    refused(st, Some(w), &["fmi2GetBoolean", "unknown value reference 77777", "Boolean"]);
     let (st, r) = s.get_real(&[y, flag]);
     assert!(r.iter().all(|x| x.is_nan()), "nothing written: {r:?}");
     refused(
         st,
         None,
-        &[
-            "fmi2GetReal",
-            &format!(
-                "value reference {flag} is 'wheelset[2].right.flange', a Boolean variable, not a Real one"
-            ),
-        ],
+        &["fmi2GetReal", &format!("value reference {flag} is 'wheelset[2].right.flange', a Boolean variable, not a Real one")],
     );
-    refused(
-        s.set_real(&[flag], &[1.0]),
-        None,
-        &[
-            "fmi2SetReal",
-            "'wheelset[2].right.flange'",
-            "a Boolean variable",
-        ],
-    );
+    refused(s.set_real(&[flag], &[1.0]), None, &["fmi2SetReal", "'wheelset[2].right.flange'", "a Boolean variable"]);
     refused(
         s.set_boolean(&[flag], &[1]),
         None,
-        &[
-            "fmi2SetBoolean",
-            "'wheelset[2].right.flange'",
-            &format!("(vr {flag})"),
-            "it is an output",
-        ],
+        &["fmi2SetBoolean", "'wheelset[2].right.flange'", &format!("(vr {flag})"), "it is an output"],
     );
-    refused(
-        s.set_boolean(&[y], &[1]),
-        None,
-        &["fmi2SetBoolean", "'wheelset[1].y', a Real variable"],
-    );
+    refused(s.set_boolean(&[y], &[1]), None, &["fmi2SetBoolean", "'wheelset[1].y', a Real variable"]);
     // NULL arrays with a length.
     // SAFETY: NULL pointers where the FMU must refuse them.
     unsafe {
-        refused(
-            (s.api.GetBoolean)(s.c, [flag].as_ptr(), 1, null_mut()),
-            None,
-            &["fmi2GetBoolean", "value[]", "NULL"],
-        );
-        refused(
-            (s.api.GetBoolean)(s.c, null(), 1, [0].as_mut_ptr()),
-            None,
-            &["fmi2GetBoolean", "vr[]", "NULL"],
-        );
-        refused(
-            (s.api.SetBoolean)(s.c, [flag].as_ptr(), 1, null()),
-            None,
-            &["fmi2SetBoolean", "value[]", "NULL"],
-        );
+        refused((s.api.GetBoolean)(s.c, [flag].as_ptr(), 1, null_mut()), None, &["fmi2GetBoolean", "value[]", "NULL"]);
+        refused((s.api.GetBoolean)(s.c, null(), 1, [0].as_mut_ptr()), None, &["fmi2GetBoolean", "vr[]", "NULL"]);
+        refused((s.api.SetBoolean)(s.c, [flag].as_ptr(), 1, null()), None, &["fmi2SetBoolean", "value[]", "NULL"]);
     }
     // An empty request is fine; after fmi2Terminate the flags can still be read.
     assert_eq!(s.set_boolean(&[], &[]), OK);

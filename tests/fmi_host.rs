@@ -489,11 +489,11 @@ fn refused(fmu: &Fmu, change: impl FnOnce(&mut Args), parts: &[&str]) {
 fn instantiation_refusals_give_null_and_a_reason() {
     let fmu = Fmu::new("wickens-three-axle");
     let resources = fmu.resources().display().to_string();
-    refused(&fmu, |a| a.guid = Some("{00000000-0000-0000-0000-000000000000}".into()), &[
-        "fmuGUID {00000000-0000-0000-0000-000000000000} does not match",
-        &fmu.guid,
-        &resources,
-    ]);
+    refused(
+        &fmu,
+        |a| a.guid = Some("{00000000-0000-0000-0000-000000000000}".into()),
+        &["fmuGUID {00000000-0000-0000-0000-000000000000} does not match", &fmu.guid, &resources],
+    );
     refused(&fmu, |a| a.fmu_type = MODEL_EXCHANGE, &["co-simulation only", "fmi2ModelExchange"]);
     refused(&fmu, |a| a.fmu_type = 7, &["fmuType = 7"]);
     refused(&fmu, |a| a.guid = None, &["fmuGUID is NULL"]);
@@ -518,10 +518,14 @@ fn instantiation_refusals_give_null_and_a_reason() {
     let mut bad_desc = fmu.desc.clone();
     bad_desc.set("m", -5.0).unwrap();
     let bad = Fmu::with_resource("bad-vehicle", Some(&bad_desc.to_toml()), bad_desc.clone());
-    refused(&fmu, |a| {
-        a.uri = Some(bad.uri());
-        a.guid = Some(bad.guid.clone());
-    }, &["invalid vehicle description", "vehicle.toml"]);
+    refused(
+        &fmu,
+        |a| {
+            a.uri = Some(bad.uri());
+            a.guid = Some(bad.guid.clone());
+        },
+        &["invalid vehicle description", "vehicle.toml"],
+    );
     // Without a logger, or without any callbacks, a refusal is still NULL and does not crash.
     for (logger, callbacks) in [(false, true), (false, false)] {
         let mut args = Args::new(&fmu);
@@ -537,11 +541,11 @@ fn resource_locations_in_every_usual_form() {
     let path = fmu.resources().display().to_string();
     assert!(path.contains(' ') && path.contains('%'), "the test folder has a space and a %: {path}");
     let forms = [
-        fmu.uri(),                                         // file:///…%20… (fmpy)
-        format!("file:{}", percent_encode(&path)),         // file:/…
+        fmu.uri(),                                 // file:///…%20… (fmpy)
+        format!("file:{}", percent_encode(&path)), // file:/…
         format!("file://localhost{}", percent_encode(&path)),
         format!("FILE://LOCALHOST{}/", percent_encode(&path)),
-        format!("file://{}", path.replace('%', "%25")),    // literal spaces
+        format!("file://{}", path.replace('%', "%25")), // literal spaces
     ];
     for uri in &forms {
         let mut args = Args::new(&fmu);
@@ -786,7 +790,10 @@ fn damaged_or_foreign_blobs_are_refused_with_the_reason() {
     // SAFETY: a buffer of the size given.
     let st = unsafe { (s.api.SerializeFMUstate)(s.c, state, small.as_mut_ptr().cast(), small.len()) };
     assert_eq!(st, ERROR);
-    s.log.expect_last(ERROR, &["fmi2SerializeFMUstate", &format!("the buffer has {} bytes, the state needs {}", blob.len() - 1, blob.len())]);
+    s.log.expect_last(
+        ERROR,
+        &["fmi2SerializeFMUstate", &format!("the buffer has {} bytes, the state needs {}", blob.len() - 1, blob.len())],
+    );
     again();
     // The intact blob still works after all this.
     let mut good: FmuState = null_mut();
@@ -948,4 +955,3 @@ fn instances_on_parallel_threads_do_not_interfere() {
         assert_same_run(g, e, &format!("thread {k}"));
     }
 }
-

@@ -323,9 +323,7 @@ fn call(f: &Fixture, s: &Slave, func: &str) -> Status {
                 (api.GetDirectionalDerivative)(c, [y].as_ptr(), 1, [y0].as_ptr(), 1, [1.0].as_ptr(), real.as_mut_ptr())
             }
             "fmi2SetRealInputDerivatives" => (api.SetRealInputDerivatives)(c, [y0].as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr()),
-            "fmi2GetRealOutputDerivatives" => {
-                (api.GetRealOutputDerivatives)(c, [y].as_ptr(), 1, [1].as_ptr(), real.as_mut_ptr())
-            }
+            "fmi2GetRealOutputDerivatives" => (api.GetRealOutputDerivatives)(c, [y].as_ptr(), 1, [1].as_ptr(), real.as_mut_ptr()),
             "fmi2DoStep" => s.do_step(t, H),
             "fmi2CancelStep" => (api.CancelStep)(c),
             "fmi2GetStatus" => (api.GetStatus)(c, DO_STEP_STATUS, &mut status),
@@ -437,148 +435,319 @@ struct Bad {
 
 fn bad_cases() -> Vec<Bad> {
     vec![
-        Bad { what: "GetReal vr NULL, nvr 1", status: ERROR, parts: &["fmi2GetReal", "vr[]", "NULL"], call: |_, s| unsafe {
-            let mut v = [0.0];
-            (s.api.GetReal)(s.c, null(), 1, v.as_mut_ptr())
-        } },
-        Bad { what: "GetReal value NULL", status: ERROR, parts: &["fmi2GetReal", "value[]", "NULL"], call: |f, s| unsafe {
-            (s.api.GetReal)(s.c, [f.all_real[0]].as_ptr(), 1, null_mut())
-        } },
-        Bad { what: "SetReal value NULL", status: ERROR, parts: &["fmi2SetReal", "value[]", "NULL"], call: |f, s| unsafe {
-            (s.api.SetReal)(s.c, [f.fmu.vr("track.y0")].as_ptr(), 1, null())
-        } },
-        Bad { what: "SetReal vr NULL", status: ERROR, parts: &["fmi2SetReal", "vr[]", "NULL"], call: |_, s| unsafe {
-            (s.api.SetReal)(s.c, null(), 3, [0.0; 3].as_ptr())
-        } },
-        Bad { what: "GetInteger vr NULL", status: ERROR, parts: &["fmi2GetInteger", "vr[]"], call: |_, s| unsafe {
-            (s.api.GetInteger)(s.c, null(), 2, [0; 2].as_mut_ptr())
-        } },
-        Bad { what: "SetString value NULL", status: ERROR, parts: &["fmi2SetString", "value[]"], call: |_, s| unsafe {
-            (s.api.SetString)(s.c, [0].as_ptr(), 1, null())
-        } },
-        Bad { what: "unknown Real vr", status: ERROR, parts: &["fmi2GetReal", "unknown value reference 999999"], call: |_, s| {
-            s.get_real(&[999_999]).0
-        } },
-        Bad { what: "unknown Real vr among good ones (set)", status: ERROR, parts: &["fmi2SetReal", "unknown value reference 4294967295"], call: |f, s| {
-            s.set_real(&[f.fmu.vr("track.y0"), u32::MAX], &[1e-3, 0.0])
-        } },
-        Bad { what: "GetInteger on a Real vr", status: ERROR, parts: &["fmi2GetInteger", "Integer"], call: |f, s| unsafe {
-            (s.api.GetInteger)(s.c, [f.fmu.vr("wheelset[1].y")].as_ptr(), 1, [0].as_mut_ptr())
-        } },
-        Bad { what: "GetBoolean on a Real vr", status: ERROR, parts: &["fmi2GetBoolean", "Boolean"], call: |f, s| unsafe {
-            (s.api.GetBoolean)(s.c, [f.fmu.vr("wheelset[1].y")].as_ptr(), 1, [0].as_mut_ptr())
-        } },
-        Bad { what: "GetString on a Real vr", status: ERROR, parts: &["fmi2GetString", "String"], call: |f, s| unsafe {
-            (s.api.GetString)(s.c, [f.fmu.vr("wheelset[1].y")].as_ptr(), 1, [null()].as_mut_ptr())
-        } },
-        Bad { what: "SetBoolean on a Real vr", status: ERROR, parts: &["fmi2SetBoolean", "Boolean"], call: |f, s| unsafe {
-            (s.api.SetBoolean)(s.c, [f.fmu.vr("track.y0")].as_ptr(), 1, [1].as_ptr())
-        } },
-        Bad { what: "SetBoolean on a Boolean output", status: ERROR, parts: &["fmi2SetBoolean", "'wheelset[1].left.flange'", "it is an output"], call: |f, s| {
-            s.set_boolean(&[f.fmu.vr("wheelset[1].left.flange")], &[1])
-        } },
-        Bad { what: "GetReal on a Boolean vr", status: ERROR, parts: &["fmi2GetReal", "'wheelset[2].left.flange', a Boolean variable, not a Real one"], call: |f, s| {
-            s.get_real(&[f.fmu.vr("wheelset[1].y"), f.fmu.vr("wheelset[2].left.flange")]).0
-        } },
-        Bad { what: "SetReal on a Boolean vr", status: ERROR, parts: &["fmi2SetReal", "'wheelset[3].right.flange', a Boolean variable"], call: |f, s| {
-            s.set_real(&[f.fmu.vr("wheelset[3].right.flange")], &[0.0])
-        } },
-        Bad { what: "GetBoolean value NULL", status: ERROR, parts: &["fmi2GetBoolean", "value[]", "NULL"], call: |f, s| unsafe {
-            (s.api.GetBoolean)(s.c, [f.all_boolean[0]].as_ptr(), 1, null_mut())
-        } },
-        Bad { what: "GetBoolean vr NULL", status: ERROR, parts: &["fmi2GetBoolean", "vr[]", "NULL"], call: |_, s| unsafe {
-            (s.api.GetBoolean)(s.c, null(), 2, [0; 2].as_mut_ptr())
-        } },
-        Bad { what: "unknown Boolean vr among good ones", status: ERROR, parts: &["fmi2GetBoolean", "unknown value reference 999999", "Boolean"], call: |f, s| {
-            let (st, v) = s.get_boolean(&[f.all_boolean[0], 999_999]);
-            assert_eq!(v, [-1, -1], "nothing written");
-            st
-        } },
-        Bad { what: "SetReal NaN", status: ERROR, parts: &["fmi2SetReal", "'track.y0'", "not a finite number"], call: |f, s| {
-            s.set_real(&[f.fmu.vr("track.y0")], &[f64::NAN])
-        } },
-        Bad { what: "SetReal +inf after a good value", status: ERROR, parts: &["fmi2SetReal", "not a finite number"], call: |f, s| {
-            s.set_real(&[f.fmu.vr("track.y0"), f.fmu.vr("V")], &[1e-3, f64::INFINITY])
-        } },
-        Bad { what: "SetReal -inf", status: ERROR, parts: &["fmi2SetReal", "not a finite number"], call: |f, s| {
-            s.set_real(&[f.fmu.vr("V")], &[f64::NEG_INFINITY])
-        } },
-        Bad { what: "SetReal on an output", status: ERROR, parts: &["fmi2SetReal", "it is an output"], call: |f, s| {
-            s.set_real(&[f.fmu.vr("wheelset[1].y")], &[0.0])
-        } },
-        Bad { what: "DoStep h = 0", status: ERROR, parts: &["fmi2DoStep", "communicationStepSize = 0"], call: |f, s| s.do_step(f.t_complete, 0.0) },
-        Bad { what: "DoStep h < 0", status: ERROR, parts: &["fmi2DoStep", "communicationStepSize = -0.001"], call: |f, s| s.do_step(f.t_complete, -H) },
-        Bad { what: "DoStep h NaN", status: ERROR, parts: &["fmi2DoStep", "communicationStepSize = NaN"], call: |f, s| s.do_step(f.t_complete, f64::NAN) },
-        Bad { what: "DoStep h inf", status: ERROR, parts: &["fmi2DoStep", "communicationStepSize = inf"], call: |f, s| s.do_step(f.t_complete, f64::INFINITY) },
-        Bad { what: "DoStep not at the current time", status: ERROR, parts: &["fmi2DoStep", "is not the FMU's current time"], call: |f, s| s.do_step(f.t_complete + 0.5, H) },
-        Bad { what: "DoStep back in time", status: ERROR, parts: &["fmi2DoStep", "is not the FMU's current time"], call: |_, s| s.do_step(0.0, H) },
-        Bad { what: "DoStep t NaN", status: ERROR, parts: &["fmi2DoStep", "currentCommunicationPoint = NaN"], call: |_, s| s.do_step(f64::NAN, H) },
-        Bad { what: "GetFMUstate slot NULL", status: ERROR, parts: &["fmi2GetFMUstate", "FMUstate", "NULL"], call: |_, s| unsafe {
-            (s.api.GetFMUstate)(s.c, null_mut())
-        } },
+        Bad {
+            what: "GetReal vr NULL, nvr 1",
+            status: ERROR,
+            parts: &["fmi2GetReal", "vr[]", "NULL"],
+            call: |_, s| unsafe {
+                let mut v = [0.0];
+                (s.api.GetReal)(s.c, null(), 1, v.as_mut_ptr())
+            },
+        },
+        Bad {
+            what: "GetReal value NULL",
+            status: ERROR,
+            parts: &["fmi2GetReal", "value[]", "NULL"],
+            call: |f, s| unsafe { (s.api.GetReal)(s.c, [f.all_real[0]].as_ptr(), 1, null_mut()) },
+        },
+        Bad {
+            what: "SetReal value NULL",
+            status: ERROR,
+            parts: &["fmi2SetReal", "value[]", "NULL"],
+            call: |f, s| unsafe { (s.api.SetReal)(s.c, [f.fmu.vr("track.y0")].as_ptr(), 1, null()) },
+        },
+        Bad {
+            what: "SetReal vr NULL",
+            status: ERROR,
+            parts: &["fmi2SetReal", "vr[]", "NULL"],
+            call: |_, s| unsafe { (s.api.SetReal)(s.c, null(), 3, [0.0; 3].as_ptr()) },
+        },
+        Bad {
+            what: "GetInteger vr NULL",
+            status: ERROR,
+            parts: &["fmi2GetInteger", "vr[]"],
+            call: |_, s| unsafe { (s.api.GetInteger)(s.c, null(), 2, [0; 2].as_mut_ptr()) },
+        },
+        Bad {
+            what: "SetString value NULL",
+            status: ERROR,
+            parts: &["fmi2SetString", "value[]"],
+            call: |_, s| unsafe { (s.api.SetString)(s.c, [0].as_ptr(), 1, null()) },
+        },
+        Bad {
+            what: "unknown Real vr",
+            status: ERROR,
+            parts: &["fmi2GetReal", "unknown value reference 999999"],
+            call: |_, s| s.get_real(&[999_999]).0,
+        },
+        Bad {
+            what: "unknown Real vr among good ones (set)",
+            status: ERROR,
+            parts: &["fmi2SetReal", "unknown value reference 4294967295"],
+            call: |f, s| s.set_real(&[f.fmu.vr("track.y0"), u32::MAX], &[1e-3, 0.0]),
+        },
+        Bad {
+            what: "GetInteger on a Real vr",
+            status: ERROR,
+            parts: &["fmi2GetInteger", "Integer"],
+            call: |f, s| unsafe { (s.api.GetInteger)(s.c, [f.fmu.vr("wheelset[1].y")].as_ptr(), 1, [0].as_mut_ptr()) },
+        },
+        Bad {
+            what: "GetBoolean on a Real vr",
+            status: ERROR,
+            parts: &["fmi2GetBoolean", "Boolean"],
+            call: |f, s| unsafe { (s.api.GetBoolean)(s.c, [f.fmu.vr("wheelset[1].y")].as_ptr(), 1, [0].as_mut_ptr()) },
+        },
+        Bad {
+            what: "GetString on a Real vr",
+            status: ERROR,
+            parts: &["fmi2GetString", "String"],
+            call: |f, s| unsafe { (s.api.GetString)(s.c, [f.fmu.vr("wheelset[1].y")].as_ptr(), 1, [null()].as_mut_ptr()) },
+        },
+        Bad {
+            what: "SetBoolean on a Real vr",
+            status: ERROR,
+            parts: &["fmi2SetBoolean", "Boolean"],
+            call: |f, s| unsafe { (s.api.SetBoolean)(s.c, [f.fmu.vr("track.y0")].as_ptr(), 1, [1].as_ptr()) },
+        },
+        Bad {
+            what: "SetBoolean on a Boolean output",
+            status: ERROR,
+            parts: &["fmi2SetBoolean", "'wheelset[1].left.flange'", "it is an output"],
+            call: |f, s| s.set_boolean(&[f.fmu.vr("wheelset[1].left.flange")], &[1]),
+        },
+        Bad {
+            what: "GetReal on a Boolean vr",
+            status: ERROR,
+            parts: &["fmi2GetReal", "'wheelset[2].left.flange', a Boolean variable, not a Real one"],
+            call: |f, s| s.get_real(&[f.fmu.vr("wheelset[1].y"), f.fmu.vr("wheelset[2].left.flange")]).0,
+        },
+        Bad {
+            what: "SetReal on a Boolean vr",
+            status: ERROR,
+            parts: &["fmi2SetReal", "'wheelset[3].right.flange', a Boolean variable"],
+            call: |f, s| s.set_real(&[f.fmu.vr("wheelset[3].right.flange")], &[0.0]),
+        },
+        Bad {
+            what: "GetBoolean value NULL",
+            status: ERROR,
+            parts: &["fmi2GetBoolean", "value[]", "NULL"],
+            call: |f, s| unsafe { (s.api.GetBoolean)(s.c, [f.all_boolean[0]].as_ptr(), 1, null_mut()) },
+        },
+        Bad {
+            what: "GetBoolean vr NULL",
+            status: ERROR,
+            parts: &["fmi2GetBoolean", "vr[]", "NULL"],
+            call: |_, s| unsafe { (s.api.GetBoolean)(s.c, null(), 2, [0; 2].as_mut_ptr()) },
+        },
+        Bad {
+            what: "unknown Boolean vr among good ones",
+            status: ERROR,
+            parts: &["fmi2GetBoolean", "unknown value reference 999999", "Boolean"],
+            call: |f, s| {
+                let (st, v) = s.get_boolean(&[f.all_boolean[0], 999_999]);
+                assert_eq!(v, [-1, -1], "nothing written");
+                st
+            },
+        },
+        Bad {
+            what: "SetReal NaN",
+            status: ERROR,
+            parts: &["fmi2SetReal", "'track.y0'", "not a finite number"],
+            call: |f, s| s.set_real(&[f.fmu.vr("track.y0")], &[f64::NAN]),
+        },
+        Bad {
+            what: "SetReal +inf after a good value",
+            status: ERROR,
+            parts: &["fmi2SetReal", "not a finite number"],
+            call: |f, s| s.set_real(&[f.fmu.vr("track.y0"), f.fmu.vr("V")], &[1e-3, f64::INFINITY]),
+        },
+        Bad {
+            what: "SetReal -inf",
+            status: ERROR,
+            parts: &["fmi2SetReal", "not a finite number"],
+            call: |f, s| s.set_real(&[f.fmu.vr("V")], &[f64::NEG_INFINITY]),
+        },
+        Bad {
+            what: "SetReal on an output",
+            status: ERROR,
+            parts: &["fmi2SetReal", "it is an output"],
+            call: |f, s| s.set_real(&[f.fmu.vr("wheelset[1].y")], &[0.0]),
+        },
+        Bad {
+            what: "DoStep h = 0",
+            status: ERROR,
+            parts: &["fmi2DoStep", "communicationStepSize = 0"],
+            call: |f, s| s.do_step(f.t_complete, 0.0),
+        },
+        Bad {
+            what: "DoStep h < 0",
+            status: ERROR,
+            parts: &["fmi2DoStep", "communicationStepSize = -0.001"],
+            call: |f, s| s.do_step(f.t_complete, -H),
+        },
+        Bad {
+            what: "DoStep h NaN",
+            status: ERROR,
+            parts: &["fmi2DoStep", "communicationStepSize = NaN"],
+            call: |f, s| s.do_step(f.t_complete, f64::NAN),
+        },
+        Bad {
+            what: "DoStep h inf",
+            status: ERROR,
+            parts: &["fmi2DoStep", "communicationStepSize = inf"],
+            call: |f, s| s.do_step(f.t_complete, f64::INFINITY),
+        },
+        Bad {
+            what: "DoStep not at the current time",
+            status: ERROR,
+            parts: &["fmi2DoStep", "is not the FMU's current time"],
+            call: |f, s| s.do_step(f.t_complete + 0.5, H),
+        },
+        Bad {
+            what: "DoStep back in time",
+            status: ERROR,
+            parts: &["fmi2DoStep", "is not the FMU's current time"],
+            call: |_, s| s.do_step(0.0, H),
+        },
+        Bad {
+            what: "DoStep t NaN",
+            status: ERROR,
+            parts: &["fmi2DoStep", "currentCommunicationPoint = NaN"],
+            call: |_, s| s.do_step(f64::NAN, H),
+        },
+        Bad {
+            what: "GetFMUstate slot NULL",
+            status: ERROR,
+            parts: &["fmi2GetFMUstate", "FMUstate", "NULL"],
+            call: |_, s| unsafe { (s.api.GetFMUstate)(s.c, null_mut()) },
+        },
         Bad { what: "SetFMUstate NULL state", status: ERROR, parts: &["fmi2SetFMUstate"], call: |_, s| s.set_state(null_mut()) },
-        Bad { what: "SerializedFMUstateSize of NULL", status: ERROR, parts: &["fmi2SerializedFMUstateSize"], call: |_, s| unsafe {
-            let mut n = 0usize;
-            (s.api.SerializedFMUstateSize)(s.c, null_mut(), &mut n)
-        } },
-        Bad { what: "SerializeFMUstate of NULL", status: ERROR, parts: &["fmi2SerializeFMUstate"], call: |_, s| unsafe {
-            let mut b = [0u8; 16];
-            (s.api.SerializeFMUstate)(s.c, null_mut(), b.as_mut_ptr().cast(), b.len())
-        } },
-        Bad { what: "SerializeFMUstate into a small buffer", status: ERROR, parts: &["fmi2SerializeFMUstate", "the buffer has 10 bytes"], call: |f, s| unsafe {
-            let mut b = [0u8; 10];
-            (s.api.SerializeFMUstate)(s.c, f.handle(StepC), b.as_mut_ptr().cast(), b.len())
-        } },
-        Bad { what: "DeSerialize a blob of the wrong version", status: ERROR, parts: &["fmi2DeSerializeFMUstate", "format version 99"], call: |f, s| {
-            let mut b = f.blob.clone();
-            b[8] = 99;
-            let mut h: FmuState = null_mut();
-            let st = s.deserialize(&b, &mut h);
-            assert!(h.is_null());
-            st
-        } },
-        Bad { what: "DeSerialize a blob one byte short", status: ERROR, parts: &["fmi2DeSerializeFMUstate", "bytes"], call: |f, s| {
-            let mut h: FmuState = null_mut();
-            let st = s.deserialize(&f.blob[..f.blob.len() - 1], &mut h);
-            assert!(h.is_null());
-            st
-        } },
-        Bad { what: "DeSerialize a blob one byte long", status: ERROR, parts: &["fmi2DeSerializeFMUstate", "bytes"], call: |f, s| {
-            let mut h: FmuState = null_mut();
-            let st = s.deserialize(&[f.blob.as_slice(), &[7]].concat(), &mut h);
-            assert!(h.is_null());
-            st
-        } },
-        Bad { what: "DeSerialize NULL data with a size", status: ERROR, parts: &["fmi2DeSerializeFMUstate", "serializedState[]", "NULL"], call: |_, s| unsafe {
-            let mut h: FmuState = null_mut();
-            (s.api.DeSerializeFMUstate)(s.c, null(), 100, &mut h)
-        } },
-        Bad { what: "DeSerialize into a NULL slot", status: ERROR, parts: &["fmi2DeSerializeFMUstate", "FMUstate", "NULL"], call: |f, s| unsafe {
-            (s.api.DeSerializeFMUstate)(s.c, f.blob.as_ptr().cast(), f.blob.len(), null_mut())
-        } },
-        Bad { what: "FreeFMUstate slot NULL", status: ERROR, parts: &["fmi2FreeFMUstate", "FMUstate", "NULL"], call: |_, s| unsafe {
-            (s.api.FreeFMUstate)(s.c, null_mut())
-        } },
-        Bad { what: "SetDebugLogging NULL categories with a count", status: ERROR, parts: &["fmi2SetDebugLogging", "categories[]", "NULL"], call: |_, s| unsafe {
-            (s.api.SetDebugLogging)(s.c, 1, 2, null())
-        } },
-        Bad { what: "SetDebugLogging unknown category", status: ERROR, parts: &["fmi2SetDebugLogging", "unknown log category 'logNope'"], call: |_, s| {
-            s.set_debug_logging(true, &["logNope"])
-        } },
-        Bad { what: "GetBooleanStatus value NULL", status: ERROR, parts: &["fmi2GetBooleanStatus", "value", "NULL"], call: |_, s| unsafe {
-            (s.api.GetBooleanStatus)(s.c, TERMINATED, null_mut())
-        } },
-        Bad { what: "GetRealStatus value NULL", status: ERROR, parts: &["fmi2GetRealStatus", "value", "NULL"], call: |_, s| unsafe {
-            (s.api.GetRealStatus)(s.c, LAST_SUCCESSFUL_TIME, null_mut())
-        } },
-        Bad { what: "GetStatus of an unknown kind", status: ERROR, parts: &["fmi2GetStatus", "status kind 77"], call: |_, s| unsafe {
-            let mut v = 0;
-            (s.api.GetStatus)(s.c, 77, &mut v)
-        } },
-        Bad { what: "GetRealStatus of the wrong kind", status: DISCARD, parts: &["fmi2GetRealStatus", "fmi2Terminated is reported by fmi2GetBooleanStatus"], call: |_, s| unsafe {
-            let mut v = 0.0;
-            (s.api.GetRealStatus)(s.c, TERMINATED, &mut v)
-        } },
+        Bad {
+            what: "SerializedFMUstateSize of NULL",
+            status: ERROR,
+            parts: &["fmi2SerializedFMUstateSize"],
+            call: |_, s| unsafe {
+                let mut n = 0usize;
+                (s.api.SerializedFMUstateSize)(s.c, null_mut(), &mut n)
+            },
+        },
+        Bad {
+            what: "SerializeFMUstate of NULL",
+            status: ERROR,
+            parts: &["fmi2SerializeFMUstate"],
+            call: |_, s| unsafe {
+                let mut b = [0u8; 16];
+                (s.api.SerializeFMUstate)(s.c, null_mut(), b.as_mut_ptr().cast(), b.len())
+            },
+        },
+        Bad {
+            what: "SerializeFMUstate into a small buffer",
+            status: ERROR,
+            parts: &["fmi2SerializeFMUstate", "the buffer has 10 bytes"],
+            call: |f, s| unsafe {
+                let mut b = [0u8; 10];
+                (s.api.SerializeFMUstate)(s.c, f.handle(StepC), b.as_mut_ptr().cast(), b.len())
+            },
+        },
+        Bad {
+            what: "DeSerialize a blob of the wrong version",
+            status: ERROR,
+            parts: &["fmi2DeSerializeFMUstate", "format version 99"],
+            call: |f, s| {
+                let mut b = f.blob.clone();
+                b[8] = 99;
+                let mut h: FmuState = null_mut();
+                let st = s.deserialize(&b, &mut h);
+                assert!(h.is_null());
+                st
+            },
+        },
+        Bad {
+            what: "DeSerialize a blob one byte short",
+            status: ERROR,
+            parts: &["fmi2DeSerializeFMUstate", "bytes"],
+            call: |f, s| {
+                let mut h: FmuState = null_mut();
+                let st = s.deserialize(&f.blob[..f.blob.len() - 1], &mut h);
+                assert!(h.is_null());
+                st
+            },
+        },
+        Bad {
+            what: "DeSerialize a blob one byte long",
+            status: ERROR,
+            parts: &["fmi2DeSerializeFMUstate", "bytes"],
+            call: |f, s| {
+                let mut h: FmuState = null_mut();
+                let st = s.deserialize(&[f.blob.as_slice(), &[7]].concat(), &mut h);
+                assert!(h.is_null());
+                st
+            },
+        },
+        Bad {
+            what: "DeSerialize NULL data with a size",
+            status: ERROR,
+            parts: &["fmi2DeSerializeFMUstate", "serializedState[]", "NULL"],
+            call: |_, s| unsafe {
+                let mut h: FmuState = null_mut();
+                (s.api.DeSerializeFMUstate)(s.c, null(), 100, &mut h)
+            },
+        },
+        Bad {
+            what: "DeSerialize into a NULL slot",
+            status: ERROR,
+            parts: &["fmi2DeSerializeFMUstate", "FMUstate", "NULL"],
+            call: |f, s| unsafe { (s.api.DeSerializeFMUstate)(s.c, f.blob.as_ptr().cast(), f.blob.len(), null_mut()) },
+        },
+        Bad {
+            what: "FreeFMUstate slot NULL",
+            status: ERROR,
+            parts: &["fmi2FreeFMUstate", "FMUstate", "NULL"],
+            call: |_, s| unsafe { (s.api.FreeFMUstate)(s.c, null_mut()) },
+        },
+        Bad {
+            what: "SetDebugLogging NULL categories with a count",
+            status: ERROR,
+            parts: &["fmi2SetDebugLogging", "categories[]", "NULL"],
+            call: |_, s| unsafe { (s.api.SetDebugLogging)(s.c, 1, 2, null()) },
+        },
+        Bad {
+            what: "SetDebugLogging unknown category",
+            status: ERROR,
+            parts: &["fmi2SetDebugLogging", "unknown log category 'logNope'"],
+            call: |_, s| s.set_debug_logging(true, &["logNope"]),
+        },
+        Bad {
+            what: "GetBooleanStatus value NULL",
+            status: ERROR,
+            parts: &["fmi2GetBooleanStatus", "value", "NULL"],
+            call: |_, s| unsafe { (s.api.GetBooleanStatus)(s.c, TERMINATED, null_mut()) },
+        },
+        Bad {
+            what: "GetRealStatus value NULL",
+            status: ERROR,
+            parts: &["fmi2GetRealStatus", "value", "NULL"],
+            call: |_, s| unsafe { (s.api.GetRealStatus)(s.c, LAST_SUCCESSFUL_TIME, null_mut()) },
+        },
+        Bad {
+            what: "GetStatus of an unknown kind",
+            status: ERROR,
+            parts: &["fmi2GetStatus", "status kind 77"],
+            call: |_, s| unsafe {
+                let mut v = 0;
+                (s.api.GetStatus)(s.c, 77, &mut v)
+            },
+        },
+        Bad {
+            what: "GetRealStatus of the wrong kind",
+            status: DISCARD,
+            parts: &["fmi2GetRealStatus", "fmi2Terminated is reported by fmi2GetBooleanStatus"],
+            call: |_, s| unsafe {
+                let mut v = 0.0;
+                (s.api.GetRealStatus)(s.c, TERMINATED, &mut v)
+            },
+        },
     ]
 }
 

@@ -3,7 +3,7 @@
 //! time integration against the eigen-analysis; both come from THEORY §3–4,
 //! whose matrices reproduce Wickens Table 7.2).
 
-use railfmu::dynamics::{eigen, LinearModel};
+use railfmu::dynamics::{LinearModel, eigen};
 use railfmu::simulation::{Simulation, StepOutcome};
 use railfmu::vehicle::{self, Assembly};
 

@@ -20,10 +20,7 @@ struct Scratch(PathBuf);
 
 impl Scratch {
     fn new(name: &str) -> Scratch {
-        let p = std::env::temp_dir().join(format!(
-            "railfmu-test-inspect-{name}-{}",
-            std::process::id()
-        ));
+        let p = std::env::temp_dir().join(format!("railfmu-test-inspect-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&p);
         std::fs::create_dir_all(&p).unwrap();
         Scratch(p)
@@ -41,16 +38,12 @@ fn crate_dir() -> PathBuf {
 }
 
 fn profile_dir() -> PathBuf {
-    crate_dir()
-        .join("../shared/data/profiles")
-        .canonicalize()
-        .expect("../shared/data/profiles")
+    crate_dir().join("../shared/data/profiles").canonicalize().expect("../shared/data/profiles")
 }
 
 fn write_zip(path: &Path, files: &[(String, Vec<u8>)]) {
     let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated);
+    let opts = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     for (n, d) in files {
         z.start_file(n.as_str(), opts).unwrap();
         z.write_all(d).unwrap();
@@ -69,10 +62,7 @@ fn xml_variables(xml: &str) -> Vec<std::collections::BTreeMap<String, String>> {
             Event::Eof => break,
             Event::Start(e) | Event::Empty(e) => {
                 let name = e.name().as_ref().to_string();
-                let is_type = matches!(
-                    name.as_str(),
-                    "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
-                );
+                let is_type = matches!(name.as_str(), "Real" | "Integer" | "Boolean" | "String" | "Enumeration");
                 if name == "ScalarVariable" || is_type {
                     if name == "ScalarVariable" {
                         vars.push(Default::default());
@@ -83,12 +73,7 @@ fn xml_variables(xml: &str) -> Vec<std::collections::BTreeMap<String, String>> {
                     }
                     for a in e.attributes() {
                         let a = a.unwrap();
-                        v.insert(
-                            a.key.as_ref().to_string(),
-                            a.normalized_value(quick_xml::XmlVersion::Explicit1_0)
-                                .unwrap()
-                                .to_string(),
-                        );
+                        v.insert(a.key.as_ref().to_string(), a.normalized_value(quick_xml::XmlVersion::Explicit1_0).unwrap().to_string());
                     }
                 }
             }
@@ -110,34 +95,17 @@ fn round_trip(dir: &Path, label: &str, args: &[&str]) -> String {
     let back_dir = dir.join(format!("{label}-back"));
     std::fs::create_dir_all(&back_dir).unwrap();
     let toml = back_dir.join("vehicle.toml");
-    let out = ok(
-        &railfmu_in(
-            dir,
-            &["inspect", first_s, "--vehicle", toml.to_str().unwrap()],
-        ),
-        &format!("{label}: inspect --vehicle"),
-    );
+    let out = ok(&railfmu_in(dir, &["inspect", first_s, "--vehicle", toml.to_str().unwrap()]), &format!("{label}: inspect --vehicle"));
     assert!(out.contains("none failed"), "{label}: {out}");
     // Re-export from another folder, naming the written file relatively:
     // the profiles must be found next to it.
     let second = dir.join(format!("{label}-again.fmu"));
     let rel = format!("{label}-back/vehicle.toml");
-    ok(
-        &railfmu_in(dir, &["export", &rel, "-o", second.to_str().unwrap()]),
-        &format!("{label}: re-export"),
-    );
+    ok(&railfmu_in(dir, &["export", &rel, "-o", second.to_str().unwrap()]), &format!("{label}: re-export"));
     let (g1, g2) = (guid_of(&first), guid_of(&second));
     assert_eq!(g1, g2, "{label}: GUID changed in the round trip");
-    assert_eq!(
-        entry(&first, "modelDescription.xml"),
-        entry(&second, "modelDescription.xml"),
-        "{label}"
-    );
-    assert_eq!(
-        entry(&first, "resources/vehicle.toml"),
-        entry(&second, "resources/vehicle.toml"),
-        "{label}"
-    );
+    assert_eq!(entry(&first, "modelDescription.xml"), entry(&second, "modelDescription.xml"), "{label}");
+    assert_eq!(entry(&first, "resources/vehicle.toml"), entry(&second, "resources/vehicle.toml"), "{label}");
     g1
 }
 
@@ -147,17 +115,7 @@ fn round_trip_keeps_the_guid() {
     let dir = &s.0;
     let coach = round_trip(dir, "coach", &["manchester-coach"]);
     let three = round_trip(dir, "three", &["wickens-three-axle"]);
-    let set = round_trip(
-        dir,
-        "set",
-        &[
-            "wickens-three-axle",
-            "--set",
-            "kyd=0.1e6",
-            "--set",
-            "kt=0.1e6",
-        ],
-    );
+    let set = round_trip(dir, "set", &["wickens-three-axle", "--set", "kyd=0.1e6", "--set", "kt=0.1e6"]);
     let rev = round_trip(dir, "reverse", &["wickens-two-axle", "--reverse"]);
     let nl_file = crate_dir().join("examples/vehicles/three-axle-nonlinear.toml");
     let nl = round_trip(dir, "nonlinear", &[nl_file.to_str().unwrap()]);
@@ -177,16 +135,10 @@ fn round_trip_keeps_the_guid() {
     let tracked = round_trip(dir, "tracked", &["manchester-coach", "--track", "fra.toml"]);
     assert_ne!(tracked, coach, "the embedded track is part of the GUID");
     let written = std::fs::read_to_string(dir.join("tracked-back/vehicle.toml")).unwrap();
-    assert!(
-        written.contains("[[track.section]]") && written.contains("spectrum = \"fra-class-4\""),
-        "{written}"
-    );
+    assert!(written.contains("[[track.section]]") && written.contains("spectrum = \"fra-class-4\""), "{written}");
     let written = std::fs::read_to_string(dir.join("set-back/vehicle.toml")).unwrap();
     let d = railfmu::vehicle::Description::from_toml(&written, "set").unwrap();
-    assert_eq!(
-        d.parameters["kyd"].value,
-        railfmu::vehicle::Value::Num(0.1e6)
-    );
+    assert_eq!(d.parameters["kyd"].value, railfmu::vehicle::Value::Num(0.1e6));
     let written = std::fs::read_to_string(dir.join("reverse-back/vehicle.toml")).unwrap();
     assert!(written.contains("direction = \"reverse\""), "{written}");
     assert!(!coach.is_empty() && !nl.is_empty());
@@ -197,22 +149,13 @@ fn round_trip_with_profile_files() {
     let s = Scratch::new("profiles");
     let dir = &s.0;
     let prof = profile_dir();
-    let (wheel, rail) = (
-        prof.join("MBench_S1002_v3.prw"),
-        prof.join("MBench_UIC60_v3.prr"),
-    );
+    let (wheel, rail) = (prof.join("MBench_S1002_v3.prw"), prof.join("MBench_UIC60_v3.prr"));
     // The nonlinear example with profiles named by absolute paths, from a
     // vehicle file in another folder than the export's working folder.
-    let text =
-        std::fs::read_to_string(crate_dir().join("examples/vehicles/three-axle-nonlinear.toml"))
-            .unwrap();
+    let text = std::fs::read_to_string(crate_dir().join("examples/vehicles/three-axle-nonlinear.toml")).unwrap();
     let text = text.replace(
         "[contact]\nmodel = \"nonlinear\"",
-        &format!(
-            "[contact]\nmodel = \"nonlinear\"\nwheel = \"{}\"\nrail = \"{}\"",
-            wheel.display(),
-            rail.display()
-        ),
+        &format!("[contact]\nmodel = \"nonlinear\"\nwheel = \"{}\"\nrail = \"{}\"", wheel.display(), rail.display()),
     );
     assert!(text.contains("MBench_S1002_v3.prw"));
     let src = dir.join("src");
@@ -221,41 +164,25 @@ fn round_trip_with_profile_files() {
     round_trip(dir, "profiled", &["src/profiled.toml"]);
     // The profiles were written next to the vehicle file, byte for byte.
     let back = dir.join("profiled-back");
-    assert_eq!(
-        std::fs::read(back.join("wheel-MBench_S1002_v3.prw")).unwrap(),
-        std::fs::read(&wheel).unwrap()
-    );
-    assert_eq!(
-        std::fs::read(back.join("rail-MBench_UIC60_v3.prr")).unwrap(),
-        std::fs::read(&rail).unwrap()
-    );
+    assert_eq!(std::fs::read(back.join("wheel-MBench_S1002_v3.prw")).unwrap(), std::fs::read(&wheel).unwrap());
+    assert_eq!(std::fs::read(back.join("rail-MBench_UIC60_v3.prr")).unwrap(), std::fs::read(&rail).unwrap());
     let fmu = dir.join("profiled.fmu");
-    assert_eq!(
-        entry(&fmu, "resources/profiles/wheel-MBench_S1002_v3.prw"),
-        std::fs::read(&wheel).unwrap()
-    );
+    assert_eq!(entry(&fmu, "resources/profiles/wheel-MBench_S1002_v3.prw"), std::fs::read(&wheel).unwrap());
 
     // A profile taken out of the FMU fails the profiles check.
-    let files: Vec<_> = entries(&fmu)
-        .into_iter()
-        .filter(|(n, _)| !n.ends_with(".prr"))
-        .collect();
+    let files: Vec<_> = entries(&fmu).into_iter().filter(|(n, _)| !n.ends_with(".prr")).collect();
     let broken = dir.join("no-rail.fmu");
     write_zip(&broken, &files);
     let out = railfmu_in(dir, &["inspect", broken.to_str().unwrap()]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(1), "{text}");
-    assert!(text.contains("FAIL profiles: contact.rail names resources/profiles/rail-MBench_UIC60_v3.prr, which is not in the FMU"), "{text}");
-    // … and --vehicle refuses to write a vehicle without its profile.
-    let out = railfmu_in(
-        dir,
-        &["inspect", broken.to_str().unwrap(), "--vehicle", "x.toml"],
-    );
     assert!(
-        String::from_utf8_lossy(&out.stderr).contains("contact.rail"),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        text.contains("FAIL profiles: contact.rail names resources/profiles/rail-MBench_UIC60_v3.prr, which is not in the FMU"),
+        "{text}"
     );
+    // … and --vehicle refuses to write a vehicle without its profile.
+    let out = railfmu_in(dir, &["inspect", broken.to_str().unwrap(), "--vehicle", "x.toml"]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("contact.rail"), "{}", String::from_utf8_lossy(&out.stderr));
 }
 
 /// Runs inspect on `fmu`, expects exit status 1 and a FAIL line starting
@@ -263,15 +190,9 @@ fn round_trip_with_profile_files() {
 fn fails_with(dir: &Path, fmu: &Path, expected: &str) -> String {
     let out = railfmu_in(dir, &["inspect", fmu.to_str().unwrap()]);
     let text = String::from_utf8_lossy(&out.stdout).into_owned();
-    assert_eq!(
-        out.status.code(),
-        Some(1),
-        "{}: exit status\n{text}",
-        fmu.display()
-    );
+    assert_eq!(out.status.code(), Some(1), "{}: exit status\n{text}", fmu.display());
     assert!(
-        text.lines()
-            .any(|l| l.trim_start().starts_with(&format!("FAIL {expected}"))),
+        text.lines().any(|l| l.trim_start().starts_with(&format!("FAIL {expected}"))),
         "{}: no line 'FAIL {expected}…' in\n{text}",
         fmu.display()
     );
@@ -287,24 +208,12 @@ fn tampered_fmus_fail_the_right_check() {
     let s = Scratch::new("tampered");
     let dir = &s.0;
     let good = dir.join("good.fmu");
-    ok(
-        &railfmu_in(
-            dir,
-            &["export", "wickens-three-axle", "-o", good.to_str().unwrap()],
-        ),
-        "export",
-    );
-    let text = ok(
-        &railfmu_in(dir, &["inspect", good.to_str().unwrap()]),
-        "inspect of a good FMU",
-    );
+    ok(&railfmu_in(dir, &["export", "wickens-three-axle", "-o", good.to_str().unwrap()]), "export");
+    let text = ok(&railfmu_in(dir, &["inspect", good.to_str().unwrap()]), "inspect of a good FMU");
     assert!(!text.contains("FAIL") && !text.contains("WARN"), "{text}");
     let files = entries(&good);
     let variant = |name: &str, f: &Edit| {
-        let v: Vec<(String, Vec<u8>)> = files
-            .iter()
-            .filter_map(|(n, d)| f(n, d.clone()).map(|d| (n.clone(), d)))
-            .collect();
+        let v: Vec<(String, Vec<u8>)> = files.iter().filter_map(|(n, d)| f(n, d.clone()).map(|d| (n.clone(), d))).collect();
         let p = dir.join(name);
         write_zip(&p, &v);
         p
@@ -315,48 +224,26 @@ fn tampered_fmus_fail_the_right_check() {
     let edited = variant("edited.fmu", &|n, d| {
         if n == "resources/vehicle.toml" {
             let t = String::from_utf8(d).unwrap();
-            let i = t
-                .find("[parameters.kyd]\nvalue = 700000.0")
-                .expect("kyd in the vehicle file");
+            let i = t.find("[parameters.kyd]\nvalue = 700000.0").expect("kyd in the vehicle file");
             let mut t2 = t.clone();
-            t2.replace_range(
-                i..i + "[parameters.kyd]\nvalue = 700000.0".len(),
-                "[parameters.kyd]\nvalue = 710000.0",
-            );
+            t2.replace_range(i..i + "[parameters.kyd]\nvalue = 700000.0".len(), "[parameters.kyd]\nvalue = 710000.0");
             Some(t2.into_bytes())
         } else {
             Some(d)
         }
     });
     let out = fails_with(dir, &edited, "guid: modelDescription.xml has GUID");
-    assert!(
-        out.contains("FAIL variables: variable #") && out.contains("kyd"),
-        "{out}"
-    );
+    assert!(out.contains("FAIL variables: variable #") && out.contains("kyd"), "{out}");
 
     // The binary removed.
-    let no_bin = variant("no-binary.fmu", &|n, d| {
-        (!n.starts_with("binaries/")).then_some(d)
-    });
-    fails_with(
-        dir,
-        &no_bin,
-        "binary: binaries/linux64/railfmu.so is missing",
-    );
+    let no_bin = variant("no-binary.fmu", &|n, d| (!n.starts_with("binaries/")).then_some(d));
+    fails_with(dir, &no_bin, "binary: binaries/linux64/railfmu.so is missing");
 
     // modelDescription.xml truncated half way.
     let truncated = variant("truncated.fmu", &|n, d| {
-        if n == "modelDescription.xml" {
-            Some(d[..d.len() / 2].to_vec())
-        } else {
-            Some(d)
-        }
+        if n == "modelDescription.xml" { Some(d[..d.len() / 2].to_vec()) } else { Some(d) }
     });
-    fails_with(
-        dir,
-        &truncated,
-        "modelDescription: modelDescription.xml does not parse",
-    );
+    fails_with(dir, &truncated, "modelDescription: modelDescription.xml does not parse");
 
     // A binary that lacks one function (fmpy then refuses to load the FMU):
     // the name fmi2CancelStep renamed inside the library.
@@ -376,22 +263,12 @@ fn tampered_fmus_fail_the_right_check() {
             Some(d)
         }
     });
-    let out = fails_with(
-        dir,
-        &renamed,
-        "binary: binaries/linux64/railfmu.so exports 33 of the 34",
-    );
+    let out = fails_with(dir, &renamed, "binary: binaries/linux64/railfmu.so exports 33 of the 34");
     assert!(out.contains("missing: fmi2CancelStep"), "{out}");
 
     // The vehicle file removed.
-    let no_vehicle = variant("no-vehicle.fmu", &|n, d| {
-        (n != "resources/vehicle.toml").then_some(d)
-    });
-    fails_with(
-        dir,
-        &no_vehicle,
-        "vehicle: resources/vehicle.toml is missing",
-    );
+    let no_vehicle = variant("no-vehicle.fmu", &|n, d| (n != "resources/vehicle.toml").then_some(d));
+    fails_with(dir, &no_vehicle, "vehicle: resources/vehicle.toml is missing");
 
     // An absolute path slipped into the documentation.
     let with_path = variant("with-path.fmu", &|n, d| {
@@ -403,11 +280,7 @@ fn tampered_fmus_fail_the_right_check() {
             Some(d)
         }
     });
-    fails_with(
-        dir,
-        &with_path,
-        "paths: documentation/index.html holds absolute paths: /home/someone/railfmu",
-    );
+    fails_with(dir, &with_path, "paths: documentation/index.html holds absolute paths: /home/someone/railfmu");
 
     // Not a zip at all.
     let not_zip = dir.join("not-a-zip.fmu");
@@ -419,11 +292,8 @@ fn tampered_fmus_fail_the_right_check() {
         if n == "modelDescription.xml" {
             let t = String::from_utf8(d).unwrap();
             Some(
-                t.replace(
-                    &format!("generationTool=\"railfmu {}\"", env!("CARGO_PKG_VERSION")),
-                    "generationTool=\"railfmu 0.0.1\"",
-                )
-                .into_bytes(),
+                t.replace(&format!("generationTool=\"railfmu {}\"", env!("CARGO_PKG_VERSION")), "generationTool=\"railfmu 0.0.1\"")
+                    .into_bytes(),
             )
         } else {
             Some(d)
@@ -432,10 +302,7 @@ fn tampered_fmus_fail_the_right_check() {
     let out = railfmu_in(dir, &["inspect", other.to_str().unwrap()]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{text}");
-    assert!(
-        text.contains("WARN version: built by \"railfmu 0.0.1\""),
-        "{text}"
-    );
+    assert!(text.contains("WARN version: built by \"railfmu 0.0.1\""), "{text}");
 }
 
 /// Text of an HTML cell without tags and with the five entities undone.
@@ -450,12 +317,7 @@ fn cell_text(html: &str) -> String {
             _ => {}
         }
     }
-    out.replace("&lt;", "<")
-        .replace("&gt;", ">")
-        .replace("&quot;", "\"")
-        .replace("&amp;", "&")
-        .trim()
-        .to_string()
+    out.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&amp;", "&").trim().to_string()
 }
 
 /// Rows (cells as text) of the first table after `heading` in `html`.
@@ -466,12 +328,7 @@ fn table_after(html: &str, heading: &str) -> Vec<Vec<String>> {
     table
         .split("<tr>")
         .skip(1)
-        .map(|row| {
-            row.split("<td")
-                .skip(1)
-                .map(|c| cell_text(&format!("<td{c}")))
-                .collect::<Vec<_>>()
-        })
+        .map(|row| row.split("<td").skip(1).map(|c| cell_text(&format!("<td{c}"))).collect::<Vec<_>>())
         .filter(|r| !r.is_empty())
         .collect()
 }
@@ -485,10 +342,7 @@ fn documentation_lists_every_variable_with_its_unit() {
         ("coach", vec!["manchester-coach"]),
         ("articulated", vec!["wickens-articulated-3", "--reverse"]),
         ("nonlinear", vec![nl.to_str().unwrap()]),
-        (
-            "nonlinear-builtin",
-            vec!["wickens-three-axle", "--nonlinear"],
-        ),
+        ("nonlinear-builtin", vec!["wickens-three-axle", "--nonlinear"]),
     ] {
         let fmu = dir.join(format!("{label}.fmu"));
         let mut a = vec!["export"];
@@ -499,11 +353,7 @@ fn documentation_lists_every_variable_with_its_unit() {
         let html = String::from_utf8(entry(&fmu, "documentation/index.html")).unwrap();
         let vars = xml_variables(&xml);
         let rows = table_after(&html, "<h2>All variables</h2>");
-        assert_eq!(
-            rows.len(),
-            vars.len(),
-            "{label}: one row per ScalarVariable"
-        );
+        assert_eq!(rows.len(), vars.len(), "{label}: one row per ScalarVariable");
         for (i, (v, r)) in vars.iter().zip(&rows).enumerate() {
             // Columns: #, name, type, vr, causality, variability, unit, start, description.
             assert_eq!(r[0], (i + 1).to_string(), "{label}");
@@ -513,10 +363,7 @@ fn documentation_lists_every_variable_with_its_unit() {
             assert_eq!(r[4], v["causality"], "{label}: {}", v["name"]);
             assert_eq!(r[5], v["variability"], "{label}: {}", v["name"]);
             // A Real without a unit is dimensionless ("1"); a Boolean has none.
-            let unit = v
-                .get("unit")
-                .map(String::as_str)
-                .unwrap_or(if v["type"] == "Real" { "1" } else { "" });
+            let unit = v.get("unit").map(String::as_str).unwrap_or(if v["type"] == "Real" { "1" } else { "" });
             assert_eq!(r[6], unit, "{label}: unit of {}", v["name"]);
             match v.get("start") {
                 Some(st) if v["type"] == "Boolean" => {
@@ -524,78 +371,37 @@ fn documentation_lists_every_variable_with_its_unit() {
                 }
                 Some(st) => {
                     let (a, b): (f64, f64) = (r[7].parse().unwrap(), st.parse().unwrap());
-                    assert!(
-                        (a - b).abs() <= 1e-11 * b.abs(),
-                        "{label}: start of {}: {a} vs {b}",
-                        v["name"]
-                    );
+                    assert!((a - b).abs() <= 1e-11 * b.abs(), "{label}: start of {}: {a} vs {b}", v["name"]);
                 }
                 None => assert_eq!(r[7], "", "{label}: {} has no start", v["name"]),
             }
-            assert_eq!(
-                r[8],
-                v.get("description").cloned().unwrap_or_default(),
-                "{label}: {}",
-                v["name"]
-            );
+            assert_eq!(r[8], v.get("description").cloned().unwrap_or_default(), "{label}: {}", v["name"]);
         }
         // The nonlinear model's flange flags are the only Booleans: two per
         // wheelset, discrete outputs without a unit on the page.
         let booleans: Vec<&Vec<String>> = rows.iter().filter(|r| r[2] == "Boolean").collect();
         let nonlinear = label.starts_with("nonlinear");
-        assert_eq!(
-            booleans.len(),
-            if nonlinear { 6 } else { 0 },
-            "{label}: Boolean rows"
-        );
+        assert_eq!(booleans.len(), if nonlinear { 6 } else { 0 }, "{label}: Boolean rows");
         for r in &booleans {
-            assert!(
-                r[1].ends_with(".left.flange") || r[1].ends_with(".right.flange"),
-                "{label}: {r:?}"
-            );
-            assert_eq!(
-                (r[4].as_str(), r[5].as_str(), r[6].as_str()),
-                ("output", "discrete", ""),
-                "{label}: {r:?}"
-            );
+            assert!(r[1].ends_with(".left.flange") || r[1].ends_with(".right.flange"), "{label}: {r:?}");
+            assert_eq!((r[4].as_str(), r[5].as_str(), r[6].as_str()), ("output", "discrete", ""), "{label}: {r:?}");
         }
-        assert_eq!(
-            html.contains("fmi2GetBoolean"),
-            nonlinear,
-            "{label}: the page says how to read a Boolean"
-        );
+        assert_eq!(html.contains("fmi2GetBoolean"), nonlinear, "{label}: the page says how to read a Boolean");
         // The outputs table of the coupling interface has the type column too.
         let outputs = table_after(&html, "<h3>Outputs</h3>");
         let flange = outputs.iter().find(|r| r[1] == "wheelset[1].left.flange");
         match flange {
-            Some(r) => assert_eq!(
-                (r[2].as_str(), r[3].as_str(), r[4].as_str()),
-                ("Boolean", "", ""),
-                "{label}: {r:?}"
-            ),
+            Some(r) => assert_eq!((r[2].as_str(), r[3].as_str(), r[4].as_str()), ("Boolean", "", ""), "{label}: {r:?}"),
             None => assert!(!nonlinear, "{label}: no flange flag among the outputs"),
         }
-        assert!(
-            outputs.iter().all(|r| r[2] == "Real" || r[2] == "Boolean"),
-            "{label}"
-        );
+        assert!(outputs.iter().all(|r| r[2] == "Real" || r[2] == "Boolean"), "{label}");
         // Summary, topology and model sections are there too.
         assert!(html.contains(&guid_of(&fmu)), "{label}: GUID");
-        assert!(
-            html.contains(&format!("railfmu {}", env!("CARGO_PKG_VERSION")))
-                || html.contains(env!("CARGO_PKG_VERSION"))
-        );
-        let desc = railfmu::vehicle::Description::from_toml(
-            &String::from_utf8(entry(&fmu, "resources/vehicle.toml")).unwrap(),
-            label,
-        )
-        .unwrap();
+        assert!(html.contains(&format!("railfmu {}", env!("CARGO_PKG_VERSION"))) || html.contains(env!("CARGO_PKG_VERSION")));
+        let desc =
+            railfmu::vehicle::Description::from_toml(&String::from_utf8(entry(&fmu, "resources/vehicle.toml")).unwrap(), label).unwrap();
         let elements = table_after(&html, "Suspension elements");
-        assert_eq!(
-            elements.len(),
-            desc.element.len(),
-            "{label}: one row per element"
-        );
+        assert_eq!(elements.len(), desc.element.len(), "{label}: one row per element");
         for (e, r) in desc.element.iter().zip(&elements) {
             assert_eq!(r[0], e.name);
             if let (Some(a), Some(b)) = (&e.a, &e.b) {
@@ -603,36 +409,17 @@ fn documentation_lists_every_variable_with_its_unit() {
             }
         }
         for w in &desc.wheelset {
-            assert!(
-                html.contains(&format!("<td>{}</td>", w.name)),
-                "{label}: wheelset {}",
-                w.name
-            );
+            assert!(html.contains(&format!("<td>{}</td>", w.name)), "{label}: wheelset {}", w.name);
         }
-        for heading in [
-            "Coupling interface",
-            "assumptions and validity",
-            "Not modelled",
-            "Topology",
-        ] {
+        for heading in ["Coupling interface", "assumptions and validity", "Not modelled", "Topology"] {
             assert!(html.contains(heading), "{label}: {heading}");
         }
-        let model = if nonlinear {
-            "nonlinear model"
-        } else {
-            "linear model"
-        };
+        let model = if nonlinear { "nonlinear model" } else { "linear model" };
         assert!(html.contains(model), "{label}: {model}");
         if nonlinear {
             // No load_height in either file: equal wheel loads, said as such.
-            assert!(
-                html.contains("equal vertical wheel loads Q = W/2 (no load_height is given"),
-                "{label}"
-            );
-            assert!(
-                html.contains("weight transfer and wheel lift (no load_height given"),
-                "{label}"
-            );
+            assert!(html.contains("equal vertical wheel loads Q = W/2 (no load_height is given"), "{label}");
+            assert!(html.contains("weight transfer and wheel lift (no load_height given"), "{label}");
         }
     }
 }
@@ -642,14 +429,9 @@ fn documentation_lists_every_variable_with_its_unit() {
 /// header's column starts, trimmed.
 fn text_row(text: &str, header_start: &str, name: &str) -> Vec<String> {
     let mut lines = text.lines();
-    let header = lines
-        .find(|l| l.starts_with(header_start))
-        .unwrap_or_else(|| panic!("no header {header_start:?} in\n{text}"));
-    let starts: Vec<usize> = header
-        .match_indices(|c: char| c != ' ')
-        .filter(|(i, _)| *i == 0 || &header[i - 1..*i] == " ")
-        .map(|(i, _)| i)
-        .collect();
+    let header = lines.find(|l| l.starts_with(header_start)).unwrap_or_else(|| panic!("no header {header_start:?} in\n{text}"));
+    let starts: Vec<usize> =
+        header.match_indices(|c: char| c != ' ').filter(|(i, _)| *i == 0 || &header[i - 1..*i] == " ").map(|(i, _)| i).collect();
     let row = lines
         .take_while(|l| !l.is_empty())
         .find(|l| l.split_whitespace().nth(1) == Some(name))
@@ -658,15 +440,8 @@ fn text_row(text: &str, header_start: &str, name: &str) -> Vec<String> {
         .iter()
         .enumerate()
         .map(|(k, &a)| {
-            let b = starts
-                .get(k + 1)
-                .copied()
-                .unwrap_or(row.len())
-                .min(row.len());
-            row.get(a.min(row.len())..b)
-                .unwrap_or("")
-                .trim()
-                .to_string()
+            let b = starts.get(k + 1).copied().unwrap_or(row.len()).min(row.len());
+            row.get(a.min(row.len())..b).unwrap_or("").trim().to_string()
         })
         .collect()
 }
@@ -680,39 +455,14 @@ fn inspect_shows_the_type_and_a_boolean_has_no_unit() {
     let s = Scratch::new("types");
     let dir = &s.0;
     let fmu = dir.join("nl.fmu");
-    ok(
-        &railfmu_in(
-            dir,
-            &[
-                "export",
-                "wickens-three-axle",
-                "--nonlinear",
-                "-o",
-                fmu.to_str().unwrap(),
-            ],
-        ),
-        "export",
-    );
-    let text = ok(
-        &railfmu_in(dir, &["inspect", fmu.to_str().unwrap()]),
-        "inspect",
-    );
-    assert!(
-        text.contains("ok   variables: all 191 match the table of the embedded vehicle"),
-        "{text}"
-    );
+    ok(&railfmu_in(dir, &["export", "wickens-three-axle", "--nonlinear", "-o", fmu.to_str().unwrap()]), "export");
+    let text = ok(&railfmu_in(dir, &["inspect", fmu.to_str().unwrap()]), "inspect");
+    assert!(text.contains("ok   variables: all 191 match the table of the embedded vehicle"), "{text}");
     // Outputs table: # name type unit start description.
     let out_header = "  #    name";
     let flag = text_row(&text, out_header, "wheelset[2].right.flange");
-    assert_eq!(
-        &flag[..5],
-        ["149", "wheelset[2].right.flange", "Boolean", "", ""],
-        "{flag:?}"
-    );
-    assert!(
-        flag[5].starts_with("true while the wheel is in flange contact"),
-        "{flag:?}"
-    );
+    assert_eq!(&flag[..5], ["149", "wheelset[2].right.flange", "Boolean", "", ""], "{flag:?}");
+    assert!(flag[5].starts_with("true while the wheel is in flange contact"), "{flag:?}");
     let yq = text_row(&text, out_header, "wheelset[2].right.YQ");
     assert_eq!(&yq[2..5], ["Real", "1", ""], "{yq:?}");
     let fy = text_row(&text, out_header, "wheelset[1].left.Fy");
@@ -720,16 +470,10 @@ fn inspect_shows_the_type_and_a_boolean_has_no_unit() {
     // Inputs and parameters: Reals with their start values.
     let v = text_row(&text, "  #   name", "V");
     assert_eq!(&v[..5], ["1", "V", "Real", "m/s", "30"], "{v:?}");
-    assert!(
-        text.contains("read them with fmi2GetBoolean; fmi2GetReal refuses them"),
-        "{text}"
-    );
+    assert!(text.contains("read them with fmi2GetBoolean; fmi2GetReal refuses them"), "{text}");
 
-    let j: serde_json::Value = serde_json::from_str(&ok(
-        &railfmu_in(dir, &["inspect", fmu.to_str().unwrap(), "--json"]),
-        "--json",
-    ))
-    .unwrap();
+    let j: serde_json::Value =
+        serde_json::from_str(&ok(&railfmu_in(dir, &["inspect", fmu.to_str().unwrap(), "--json"]), "--json")).unwrap();
     let xml = String::from_utf8(entry(&fmu, "modelDescription.xml")).unwrap();
     let vars = xml_variables(&xml);
     for key in ["model_description", "datasheet"] {
@@ -738,19 +482,10 @@ fn inspect_shows_the_type_and_a_boolean_has_no_unit() {
         for (r, v) in rows.iter().zip(&vars) {
             assert_eq!(r["var_type"], v["type"].as_str(), "{key}: {}", v["name"]);
             if v["type"] == "Boolean" {
-                assert_eq!(
-                    (r["unit"].as_str(), r["variability"].as_str()),
-                    (Some(""), Some("discrete")),
-                    "{key}: {}",
-                    v["name"]
-                );
+                assert_eq!((r["unit"].as_str(), r["variability"].as_str()), (Some(""), Some("discrete")), "{key}: {}", v["name"]);
             }
         }
-        assert_eq!(
-            rows.iter().filter(|r| r["var_type"] == "Boolean").count(),
-            6,
-            "{key}"
-        );
+        assert_eq!(rows.iter().filter(|r| r["var_type"] == "Boolean").count(), 6, "{key}");
     }
 }
 
@@ -785,18 +520,8 @@ fn inspect_reads_boolean_starts_and_units_by_type() {
     ]
     .concat();
     let info = parse_model_description(&xml(&body)).unwrap();
-    let got: Vec<(&str, &str, &str, Option<f64>)> = info
-        .variables
-        .iter()
-        .map(|v| {
-            (
-                v.name.as_str(),
-                v.var_type.as_str(),
-                v.unit.as_str(),
-                v.start,
-            )
-        })
-        .collect();
+    let got: Vec<(&str, &str, &str, Option<f64>)> =
+        info.variables.iter().map(|v| (v.name.as_str(), v.var_type.as_str(), v.unit.as_str(), v.start)).collect();
     assert_eq!(
         got,
         [
@@ -815,13 +540,9 @@ fn inspect_reads_boolean_starts_and_units_by_type() {
     assert_eq!(info.variables[0].start_text(), "true");
     assert_eq!(info.variables[1].start_text(), "false");
     assert_eq!(info.variables[5].start_text(), "2.5");
-    for (bad, why) in [
-        (
-            "<Boolean start=\"yes\"/>",
-            "is not a Boolean (true, false, 1 or 0)",
-        ),
-        ("<Real start=\"true\"/>", "is not a number"),
-    ] {
+    for (bad, why) in
+        [("<Boolean start=\"yes\"/>", "is not a Boolean (true, false, 1 or 0)"), ("<Real start=\"true\"/>", "is not a number")]
+    {
         let e = parse_model_description(&xml(&var("bad", bad))).unwrap_err();
         assert!(e.contains("variable bad") && e.contains(why), "{bad}: {e}");
     }
@@ -837,25 +558,9 @@ fn a_vehicle_with_load_height_has_the_weight_transfer_sentence() {
     let s = Scratch::new("load-height");
     let dir = &s.0;
     let fmu = dir.join("h.fmu");
-    ok(
-        &railfmu_in(
-            dir,
-            &[
-                "export",
-                "wickens-three-axle",
-                "--load-height",
-                "1.6",
-                "-o",
-                fmu.to_str().unwrap(),
-            ],
-        ),
-        "export",
-    );
+    ok(&railfmu_in(dir, &["export", "wickens-three-axle", "--load-height", "1.6", "-o", fmu.to_str().unwrap()]), "export");
     let html = String::from_utf8(entry(&fmu, "documentation/index.html")).unwrap();
-    let text = ok(
-        &railfmu_in(dir, &["inspect", fmu.to_str().unwrap()]),
-        "inspect",
-    );
+    let text = ok(&railfmu_in(dir, &["inspect", fmu.to_str().unwrap()]), "inspect");
     for (what, doc) in [("page", html.as_str()), ("inspect", text.as_str())] {
         for part in [
             "vertical wheel loads from the wheelset's quasi-static roll equilibrium with the carried centre of mass at \
@@ -866,10 +571,7 @@ fn a_vehicle_with_load_height_has_the_weight_transfer_sentence() {
         ] {
             assert!(doc.contains(part), "{what}: no {part:?}");
         }
-        for absent in [
-            "Q = W/2 (no load_height",
-            "weight transfer and wheel lift (no load_height",
-        ] {
+        for absent in ["Q = W/2 (no load_height", "weight transfer and wheel lift (no load_height"] {
             assert!(!doc.contains(absent), "{what}: {absent:?}");
         }
     }
@@ -889,10 +591,7 @@ fn profile_tables_are_documented_with_two_point_contact() {
     let s = Scratch::new("two-point");
     let dir = &s.0;
     let prof = profile_dir();
-    let (wheel, rail) = (
-        prof.join("MBench_S1002_coars.prw"),
-        prof.join("MBench_UIC60_coars.prr"),
-    );
+    let (wheel, rail) = (prof.join("MBench_S1002_coars.prw"), prof.join("MBench_UIC60_coars.prr"));
     let fmu = dir.join("p.fmu");
     let coned = dir.join("c.fmu");
     ok(
@@ -911,19 +610,7 @@ fn profile_tables_are_documented_with_two_point_contact() {
         ),
         "export with profiles",
     );
-    ok(
-        &railfmu_in(
-            dir,
-            &[
-                "export",
-                "wickens-three-axle",
-                "--nonlinear",
-                "-o",
-                coned.to_str().unwrap(),
-            ],
-        ),
-        "export coned",
-    );
+    ok(&railfmu_in(dir, &["export", "wickens-three-axle", "--nonlinear", "-o", coned.to_str().unwrap()]), "export coned");
     let page = String::from_utf8(entry(&fmu, "documentation/index.html")).unwrap();
     for part in [
         "Two-point contact: each wheel has a tread and a flange-side contact point, and its load is shared between them by \
@@ -933,15 +620,9 @@ fn profile_tables_are_documented_with_two_point_contact() {
         "the elasticity of the contact beyond sharing the load",
         "large yaw angles",
     ] {
-        assert!(
-            page.contains(part) || page.contains(&part.replace("&#39;", "'")),
-            "profiles: no {part:?}"
-        );
+        assert!(page.contains(part) || page.contains(&part.replace("&#39;", "'")), "profiles: no {part:?}");
     }
-    assert!(
-        !page.contains("two-point contact (the linearised geometry"),
-        "profiles"
-    );
+    assert!(!page.contains("two-point contact (the linearised geometry"), "profiles");
     let page = String::from_utf8(entry(&coned, "documentation/index.html")).unwrap();
     assert!(page.contains("two-point contact (the linearised geometry has one contact point per wheel; the flange is a spring)"));
     assert!(!page.contains("Two-point contact: each wheel"), "coned");
@@ -952,9 +633,7 @@ fn no_absolute_paths_in_exported_fmus() {
     let s = Scratch::new("paths");
     let dir = &s.0;
     let prof = profile_dir();
-    let text =
-        std::fs::read_to_string(crate_dir().join("examples/vehicles/three-axle-nonlinear.toml"))
-            .unwrap();
+    let text = std::fs::read_to_string(crate_dir().join("examples/vehicles/three-axle-nonlinear.toml")).unwrap();
     // Profiles by absolute path and, in a second file, by a relative one.
     let abs = text.replace(
         "[contact]\nmodel = \"nonlinear\"",
@@ -966,31 +645,19 @@ fn no_absolute_paths_in_exported_fmus() {
     );
     std::fs::write(dir.join("abs.toml"), abs).unwrap();
     std::fs::create_dir_all(dir.join("sub/profiles")).unwrap();
-    std::fs::copy(
-        prof.join("MBench_S1002_coars.prw"),
-        dir.join("sub/profiles/S1002.prw"),
-    )
-    .unwrap();
-    std::fs::copy(
-        prof.join("MBench_UIC60_coars.prr"),
-        dir.join("sub/profiles/UIC60.prr"),
-    )
-    .unwrap();
-    let rel = text.replace("[contact]\nmodel = \"nonlinear\"", "[contact]\nmodel = \"nonlinear\"\nwheel = \"profiles/S1002.prw\"\nrail = \"profiles/UIC60.prr\"");
+    std::fs::copy(prof.join("MBench_S1002_coars.prw"), dir.join("sub/profiles/S1002.prw")).unwrap();
+    std::fs::copy(prof.join("MBench_UIC60_coars.prr"), dir.join("sub/profiles/UIC60.prr")).unwrap();
+    let rel = text.replace(
+        "[contact]\nmodel = \"nonlinear\"",
+        "[contact]\nmodel = \"nonlinear\"\nwheel = \"profiles/S1002.prw\"\nrail = \"profiles/UIC60.prr\"",
+    );
     std::fs::write(dir.join("sub/rel.toml"), rel).unwrap();
     let nl = crate_dir().join("examples/vehicles/three-axle-nonlinear.toml");
     let abs_toml = dir.join("abs.toml");
     // A track naming its measured alignment file by an absolute path.
     std::fs::write(dir.join("y0.csv"), "0 0\n10 0.001\n20 0\n").unwrap();
     let track = dir.join("track.toml");
-    std::fs::write(
-        &track,
-        format!(
-            "[irregularity]\nfile = \"{}\"\n",
-            dir.join("y0.csv").display()
-        ),
-    )
-    .unwrap();
+    std::fs::write(&track, format!("[irregularity]\nfile = \"{}\"\n", dir.join("y0.csv").display())).unwrap();
     let cases: Vec<(&str, Vec<&str>)> = vec![
         ("coach", vec!["manchester-coach"]),
         ("set", vec!["wickens-bogie-vehicle", "--set", "lambda=0.2"]),
@@ -998,10 +665,7 @@ fn no_absolute_paths_in_exported_fmus() {
         ("nonlinear", vec![nl.to_str().unwrap()]),
         ("abs", vec![abs_toml.to_str().unwrap()]),
         ("rel", vec!["sub/rel.toml"]),
-        (
-            "track",
-            vec!["manchester-coach", "--track", track.to_str().unwrap()],
-        ),
+        ("track", vec!["manchester-coach", "--track", track.to_str().unwrap()]),
     ];
     let home = std::env::var("HOME").ok().filter(|h| h.len() > 1);
     let forbidden: Vec<String> = [
@@ -1036,42 +700,19 @@ fn no_absolute_paths_in_exported_fmus() {
             }
         }
         let out = ok(&railfmu_in(dir, &["inspect", fmu.to_str().unwrap()]), label);
-        assert!(
-            out.contains("ok   paths: no absolute path in any text file"),
-            "{label}: {out}"
-        );
+        assert!(out.contains("ok   paths: no absolute path in any text file"), "{label}: {out}");
     }
 }
 
 #[test]
 fn the_path_finder_finds_paths_and_not_units() {
     use railfmu::export::absolute_paths;
-    assert_eq!(
-        absolute_paths("wheel = \"/home/me/S1002.prw\""),
-        vec!["/home/me/S1002.prw"]
-    );
-    assert_eq!(
-        absolute_paths("at file:///tmp/x%20y/resources"),
-        vec!["///tmp/x%20y/resources"]
-    );
+    assert_eq!(absolute_paths("wheel = \"/home/me/S1002.prw\""), vec!["/home/me/S1002.prw"]);
+    assert_eq!(absolute_paths("at file:///tmp/x%20y/resources"), vec!["///tmp/x%20y/resources"]);
     assert_eq!(absolute_paths("(/tmp)"), vec!["/tmp"]);
     assert_eq!(absolute_paths("/opt/a/b c"), vec!["/opt/a/b"]);
-    for clean in [
-        "N.m/rad",
-        "1/m",
-        "m/s2",
-        "(tan δ − μ)/(1 + μ tan δ)",
-        "±f23·δ0/r0",
-        "and/or",
-        "</td>",
-        "a / b",
-        "kg.m2/s",
-    ] {
-        assert!(
-            absolute_paths(clean).is_empty(),
-            "{clean}: {:?}",
-            absolute_paths(clean)
-        );
+    for clean in ["N.m/rad", "1/m", "m/s2", "(tan δ − μ)/(1 + μ tan δ)", "±f23·δ0/r0", "and/or", "</td>", "a / b", "kg.m2/s"] {
+        assert!(absolute_paths(clean).is_empty(), "{clean}: {:?}", absolute_paths(clean));
     }
 }
 
@@ -1080,17 +721,8 @@ fn inspect_json_has_the_summary_and_the_checks() {
     let s = Scratch::new("json");
     let dir = &s.0;
     let fmu = dir.join("a.fmu");
-    ok(
-        &railfmu_in(
-            dir,
-            &["export", "wickens-wheelset", "-o", fmu.to_str().unwrap()],
-        ),
-        "export",
-    );
-    let out = ok(
-        &railfmu_in(dir, &["inspect", fmu.to_str().unwrap(), "--json"]),
-        "inspect --json",
-    );
+    ok(&railfmu_in(dir, &["export", "wickens-wheelset", "-o", fmu.to_str().unwrap()]), "export");
+    let out = ok(&railfmu_in(dir, &["inspect", fmu.to_str().unwrap(), "--json"]), "inspect --json");
     let j: serde_json::Value = serde_json::from_str(&out).unwrap();
     let xml = String::from_utf8(entry(&fmu, "modelDescription.xml")).unwrap();
     let vars = xml_variables(&xml);
@@ -1100,28 +732,11 @@ fn inspect_json_has_the_summary_and_the_checks() {
     let count = |c: &str| vars.iter().filter(|v| v["causality"] == c).count();
     assert_eq!(j["model_description"]["counts"]["inputs"], count("input"));
     assert_eq!(j["model_description"]["counts"]["outputs"], count("output"));
-    assert_eq!(
-        j["model_description"]["counts"]["parameters"],
-        count("parameter")
-    );
+    assert_eq!(j["model_description"]["counts"]["parameters"], count("parameter"));
     assert_eq!(j["model_description"]["counts"]["total"], vars.len());
     let checks = j["checks"].as_array().unwrap();
-    for name in [
-        "zip",
-        "modelDescription",
-        "vehicle",
-        "guid",
-        "binary",
-        "variables",
-        "builds",
-        "paths",
-    ] {
-        assert!(
-            checks
-                .iter()
-                .any(|c| c["name"] == name && c["status"] == "ok"),
-            "check {name}: {checks:?}"
-        );
+    for name in ["zip", "modelDescription", "vehicle", "guid", "binary", "variables", "builds", "paths"] {
+        assert!(checks.iter().any(|c| c["name"] == name && c["status"] == "ok"), "check {name}: {checks:?}");
     }
     assert_eq!(j["datasheet"]["wheelsets"].as_array().unwrap().len(), 1);
 }

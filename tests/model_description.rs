@@ -106,12 +106,8 @@ fn speed_is_an_input_and_every_lateral_coordinate_has_an_acceleration() {
         assert!(v.contains("causality=\"input\"") && v.contains("variability=\"continuous\"") && v.contains("unit=\"m/s\""), "{name}: {v}");
         let start: f64 = v.split("start=\"").nth(1).and_then(|s| s.split('"').next()).unwrap().parse().unwrap();
         assert_eq!(start, desc.speed, "{name}: start of V");
-        let lateral: Vec<&str> = xml
-            .split("<ScalarVariable name=\"")
-            .skip(1)
-            .filter_map(|s| s.split('"').next())
-            .filter(|n| n.ends_with(".y"))
-            .collect();
+        let lateral: Vec<&str> =
+            xml.split("<ScalarVariable name=\"").skip(1).filter_map(|s| s.split('"').next()).filter(|n| n.ends_with(".y")).collect();
         assert!(!lateral.is_empty());
         for y in lateral {
             let ay = format!("{}.ay", y.strip_suffix(".y").unwrap());
@@ -146,7 +142,9 @@ fn flange_flags_are_discrete_boolean_outputs_like_the_contact_angle() {
             assert!(b.contains("<Boolean/>"), "{b}");
             assert!(!b.contains("<Real"), "{b}");
             let delta = index_of(&format!("wheelset[{k}].{side}.delta"));
-            let deps = |i: usize| unknown("Outputs", i).and_then(|l| l.split("dependencies=\"").nth(1).map(|d| d.split('"').next().unwrap().to_string()));
+            let deps = |i: usize| {
+                unknown("Outputs", i).and_then(|l| l.split("dependencies=\"").nth(1).map(|d| d.split('"').next().unwrap().to_string()))
+            };
             assert_eq!(deps(i), deps(delta), "{flag}");
             assert_eq!(deps(i), Some(index_of("track.y0").to_string()), "{flag}");
             assert!(unknown("InitialUnknowns", i).is_some(), "{flag} is an initial unknown");
@@ -187,7 +185,11 @@ fn declared_dependencies_cover_the_measured_feedthrough() {
             outputs
                 .lines()
                 .find(|l| l.contains(&format!("index=\"{index}\"")))
-                .and_then(|l| l.split("dependencies=\"").nth(1).map(|d| d.split('"').next().unwrap().split_whitespace().any(|x| x == input.to_string())))
+                .and_then(|l| {
+                    l.split("dependencies=\"")
+                        .nth(1)
+                        .map(|d| d.split('"').next().unwrap().split_whitespace().any(|x| x == input.to_string()))
+                })
                 .unwrap_or(false)
         };
         let mut sim = Simulation::new(desc).unwrap();

@@ -73,7 +73,8 @@ fn force_table_replaces_the_linear_spring() {
     }
     // a progressive spring: ky up to 2 mm, then 2 MN/m
     let f2 = KY * 0.002;
-    let prog = wheelset(&format!("force_table = [[-0.01, {}], [0.0, 0.0], [0.002, {f2}], [0.01, {}]]", -KY * 0.01, f2 + 2e6 * 0.008), true).unwrap();
+    let prog = wheelset(&format!("force_table = [[-0.01, {}], [0.0, 0.0], [0.002, {f2}], [0.01, {}]]", -KY * 0.01, f2 + 2e6 * 0.008), true)
+        .unwrap();
     let y = 0.005;
     let force = f2 + 2e6 * (y - 0.002);
     let d = y_accel(&prog, y, 0.0) - y_accel(&base, y, 0.0);

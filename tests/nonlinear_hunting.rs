@@ -6,11 +6,11 @@
 //! vehicle's linear model; the limit cycle is followed down in speed by
 //! `dynamics::hunting::continuation`.
 
+use railfmu::dynamics::LinearModel;
 use railfmu::dynamics::hunting::{self, Branch, Options, Outcome};
 use railfmu::dynamics::integrate::{Dopri5, Tolerance};
 use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput};
 use railfmu::dynamics::stability::{self, BifurcationKind};
-use railfmu::dynamics::LinearModel;
 use railfmu::vehicle::{self, Assembly, ContactSpec, Description};
 use std::path::Path;
 
@@ -107,7 +107,13 @@ fn linear_creep_cycle_has_the_steering_frequency() {
     let o = Options::new(vb, vb + 4.0, asm.wheelsets[0].iy);
     let mut x = hunting::initial_state(&m, o.observed, o.amplitude0);
     let c = hunting::settle(&m, vb + 4.0, 0.3, o.observed, &mut x, o.amplitude0, &o.settle, o.tolerance).unwrap();
-    eprintln!("linear creep at {:.2} m/s: {:.3} mm at {:.3} Hz ({:?}); linear {fb:.3} Hz at V_B", c.speed, c.amplitude * 1e3, c.frequency_hz, c.outcome);
+    eprintln!(
+        "linear creep at {:.2} m/s: {:.3} mm at {:.3} Hz ({:?}); linear {fb:.3} Hz at V_B",
+        c.speed,
+        c.amplitude * 1e3,
+        c.frequency_hz,
+        c.outcome
+    );
     assert_eq!(c.outcome, Outcome::Settled);
     assert!((c.frequency_hz - fb).abs() < 0.03 * fb, "{} Hz vs {fb} Hz", c.frequency_hz);
 }
@@ -150,14 +156,25 @@ fn runs_either_side_of_the_nonlinear_critical_speed() {
     let i = asm.wheelsets[0].iy;
     let above = amplitude_after(&m, vnc + 0.5, &on_branch.state, i, 30.0, 2.0);
     let below = amplitude_after(&m, vnc - 0.5, &on_branch.state, i, 30.0, 2.0);
-    eprintln!("from the branch at {hi:.2} m/s: {:.3} mm after 30 s at {:.2} m/s, {:.2e} mm at {:.2} m/s", above * 1e3, vnc + 0.5, below * 1e3, vnc - 0.5);
+    eprintln!(
+        "from the branch at {hi:.2} m/s: {:.3} mm after 30 s at {:.2} m/s, {:.2e} mm at {:.2} m/s",
+        above * 1e3,
+        vnc + 0.5,
+        below * 1e3,
+        vnc - 0.5
+    );
     assert!(above > 0.5 * on_branch.amplitude, "still hunting above: {above} m (branch {} m)", on_branch.amplitude);
     assert!(below < 0.01 * on_branch.amplitude, "decayed below: {below} m");
 
     // Slow ramps down from the branch 10 m/s above: the cycle outlives the
     // critical speed by the time its decay takes, so it collapses below
     // the bracket, and the closer to it the slower the ramp.
-    let start = b.points.iter().filter(|c| c.survives()).min_by(|a, b| (a.speed - vnc - 10.0).abs().total_cmp(&(b.speed - vnc - 10.0).abs())).unwrap();
+    let start = b
+        .points
+        .iter()
+        .filter(|c| c.survives())
+        .min_by(|a, b| (a.speed - vnc - 10.0).abs().total_cmp(&(b.speed - vnc - 10.0).abs()))
+        .unwrap();
     let mut collapse = Vec::new();
     for rate in [1.0, 0.3, 0.1] {
         let mut x = start.state.clone();
@@ -179,7 +196,19 @@ fn railfmu(args: &[&str]) -> std::process::Output {
 fn hunting_command_json_plot_and_errors() {
     let png = std::env::temp_dir().join(format!("railfmu-hunting-{}.png", std::process::id()));
     let out = railfmu(&[
-        "hunting", FILE, "--set", "h1=3", "--from", "172", "--to", "180", "--step", "4", "--json", "--plot", png.to_str().unwrap(),
+        "hunting",
+        FILE,
+        "--set",
+        "h1=3",
+        "--from",
+        "172",
+        "--to",
+        "180",
+        "--step",
+        "4",
+        "--json",
+        "--plot",
+        png.to_str().unwrap(),
     ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();

@@ -44,7 +44,18 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 /// n = (0, −σ sin δ, cos δ)). Returned: v·x̂/V, v·ŷ/(V cos δ) (the model's
 /// convention: the normal part of a lateral slip is taken up by the
 /// contact constraint) and ω·n/V.
-fn kinematic_creepages(v: f64, yd: f64, psi: f64, psid: f64, omega: f64, sigma: f64, l: f64, r: f64, lead: f64, delta: f64) -> (f64, f64, f64) {
+fn kinematic_creepages(
+    v: f64,
+    yd: f64,
+    psi: f64,
+    psid: f64,
+    omega: f64,
+    sigma: f64,
+    l: f64,
+    r: f64,
+    lead: f64,
+    delta: f64,
+) -> (f64, f64, f64) {
     let h = (r * r - lead * lead).sqrt();
     let rho = [lead, sigma * l, -h];
     let rot = |t: f64| mul(&rz(psi + psid * t), &ry(omega * t));
@@ -89,7 +100,12 @@ fn creepages_follow_the_rigid_body_kinematics_at_large_yaw() {
         let desc = vehicle::load("wickens-wheelset").unwrap();
         let asm = Assembly::new(&desc).unwrap();
         let spec = if table {
-            ContactSpec { wheel: Some("MBench_S1002_v3.prw".into()), rail: Some("MBench_UIC60_v3.prr".into()), inclination: Some(0.0), ..ContactSpec::coned("linear") }
+            ContactSpec {
+                wheel: Some("MBench_S1002_v3.prw".into()),
+                rail: Some("MBench_UIC60_v3.prr".into()),
+                inclination: Some(0.0),
+                ..ContactSpec::coned("linear")
+            }
         } else {
             ContactSpec { flange_clearance: 0.05, ..ContactSpec::coned("linear") }
         };
@@ -156,7 +172,12 @@ fn spin_torque_is_conjugate_to_the_creepages_at_yaw() {
     }
     let desc = vehicle::load("wickens-wheelset").unwrap();
     let asm = Assembly::new(&desc).unwrap();
-    let spec = ContactSpec { wheel: Some("MBench_S1002_v3.prw".into()), rail: Some("MBench_UIC60_v3.prr".into()), inclination: Some(0.0), ..ContactSpec::coned("linear") };
+    let spec = ContactSpec {
+        wheel: Some("MBench_S1002_v3.prw".into()),
+        rail: Some("MBench_UIC60_v3.prr".into()),
+        inclination: Some(0.0),
+        ..ContactSpec::coned("linear")
+    };
     let m = NonlinearModel::new(&asm, &spec, Path::new(DIR)).unwrap();
     let n = m.n_coords();
     let v = 20.0;

@@ -76,7 +76,11 @@ fn three_axle_limit_cycle_above_bifurcation_speed() {
     let m = NonlinearModel::new(&asm, &spec("linear", None), Path::new(".")).unwrap();
     let (a1, f1, _) = run(&m, v, 9.0, 1.0);
     let (a2, f2, util) = run(&m, v, 10.0, 1.0);
-    eprintln!("coned + flange spring, linear creep: amplitude {:.3} mm at {f1:.3} Hz (8–9 s), {:.3} mm at {f2:.3} Hz (9–10 s), peak utilisation {util:.3}", a1 * 1e3, a2 * 1e3);
+    eprintln!(
+        "coned + flange spring, linear creep: amplitude {:.3} mm at {f1:.3} Hz (8–9 s), {:.3} mm at {f2:.3} Hz (9–10 s), peak utilisation {util:.3}",
+        a1 * 1e3,
+        a2 * 1e3
+    );
     assert!(a2 > 5e-3 && a2 < 10e-3, "a flange-bounded oscillation: {a2}");
     assert!((a2 - a1).abs() < 0.03 * a2, "sustained: {a1} then {a2}");
     assert!((f2 - f_lin).abs() < 0.05 * f_lin, "near the linear steering frequency: {f2} Hz vs {f_lin} Hz");

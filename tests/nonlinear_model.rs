@@ -215,7 +215,12 @@ fn saturation_wheelset_slides_when_push_exceeds_adhesion() {
     let mu_n = 0.05 * o.left.normal;
     eprintln!(
         "mu = 0.05: y = {:.3} mm, ẏ = {:.3} m/s, ÿ = {acc:.2} m/s², utilisation {:.4}/{:.4}, Fy {:.0}/{:.0} N (μN = {mu_n:.0} N)",
-        x[0] * 1e3, x[n], o.left.utilisation, o.right.utilisation, o.left.fy, o.right.fy
+        x[0] * 1e3,
+        x[n],
+        o.left.utilisation,
+        o.right.utilisation,
+        o.left.fy,
+        o.right.fy
     );
     assert!((o.left.utilisation - 1.0).abs() < 1e-9 && (o.right.utilisation - 1.0).abs() < 1e-9);
     for f in [o.left.fy, o.right.fy] {
@@ -261,7 +266,11 @@ fn traction_torque_gives_creep_and_slip() {
     let torque = 2000.0;
     let (initial, s, _, o) = simulate(&m, 0.1, torque, 0.3);
     let s_pred = torque * v / (2.0 * w.f11 * w.r0 * w.r0);
-    eprintln!("linear: ṡ(0) = {initial:.4} (T/Iy = {:.4}), s = {s:.6} (predicted {s_pred:.6}), ξx = {:.3e}", torque / w.spin_inertia, o.left.xi_x);
+    eprintln!(
+        "linear: ṡ(0) = {initial:.4} (T/Iy = {:.4}), s = {s:.6} (predicted {s_pred:.6}), ξx = {:.3e}",
+        torque / w.spin_inertia,
+        o.left.xi_x
+    );
     assert!((initial - torque / w.spin_inertia).abs() < 1e-9 * initial);
     assert!((s - s_pred).abs() < 1e-6 * s_pred);
     assert!((o.left.xi_x + torque / (2.0 * w.f11 * w.r0)).abs() < 1e-6 * o.left.xi_x.abs());
@@ -286,7 +295,10 @@ fn traction_torque_gives_creep_and_slip() {
     }
     let xi_pred = 0.5 * (lo + hi);
     let (_, s, ds, o) = simulate(&m, 0.5, torque, mu);
-    eprintln!("SHE at T = μWr0/2: ξx = {:.5e} (predicted {xi_pred:.5e}), s = {s:.5}, ṡ = {ds:.2e}, utilisation {:.3}", o.left.xi_x, o.left.utilisation);
+    eprintln!(
+        "SHE at T = μWr0/2: ξx = {:.5e} (predicted {xi_pred:.5e}), s = {s:.5}, ṡ = {ds:.2e}, utilisation {:.3}",
+        o.left.xi_x, o.left.utilisation
+    );
     assert!((o.left.xi_x - xi_pred).abs() < 1e-4 * xi_pred.abs());
     assert!(ds.abs() < 1e-6);
     // Above adhesion: slip.
@@ -415,7 +427,13 @@ fn s1002_uic60_table_flange_contact() {
         x[0] = 0.5 * (lo + hi);
         m.outputs(&x, &inp, &mut out);
         let l = out[0].left;
-        eprintln!("push {ratio}·Q: y = {:.3} mm, δ = {:.2}°, Y/Q = {:.3}, flange {}", x[0] * 1e3, l.delta.to_degrees(), l.y / l.q, l.flange);
+        eprintln!(
+            "push {ratio}·Q: y = {:.3} mm, δ = {:.2}°, Y/Q = {:.3}, flange {}",
+            x[0] * 1e3,
+            l.delta.to_degrees(),
+            l.y / l.q,
+            l.flange
+        );
         assert!(l.flange && x[0] > 6e-3 && x[0] < 7e-3);
         assert!((out[0].sum_y - push).abs() < 1e-3 * push);
     }
@@ -496,7 +514,10 @@ fn weight_transfer_balances_the_vehicles_roll_moment_in_a_curve() {
             moment += w.l * (o.left.q - o.right.q);
         }
         let expected = -(h * m_bodies + asm.wheelsets[0].r0 * m_wheelsets) * a;
-        eprintln!("V = {v}, cant = {cant}: Σ l(Q_L − Q_R) = {moment:.1} N·m, expected {expected:.1}; loads {:?}", out.iter().map(|o| (o.left.q, o.right.q)).collect::<Vec<_>>());
+        eprintln!(
+            "V = {v}, cant = {cant}: Σ l(Q_L − Q_R) = {moment:.1} N·m, expected {expected:.1}; loads {:?}",
+            out.iter().map(|o| (o.left.q, o.right.q)).collect::<Vec<_>>()
+        );
         assert!((moment / expected - 1.0).abs() < 1e-3, "roll moment {moment} vs {expected}");
         // Equal loads without load_height.
         let mut out0 = vec![WheelsetOutput::default(); asm.wheelsets.len()];
@@ -529,7 +550,10 @@ fn wheel_lift_is_reported_by_validity() {
         let moment: f64 = out.iter().map(|o| w.l * (o.left.q - o.right.q)).sum();
         let expected = -(1.8 * 18000.0 + w.r0 * 2500.0) * a;
         let verdict = m.validity(&x, &inp);
-        eprintln!("a = {a} m/s²: Q_L = {:.0}, {:.0} N, Σ moment {moment:.0} vs {expected:.0} N·m: {verdict:?}", out[0].left.q, out[1].left.q);
+        eprintln!(
+            "a = {a} m/s²: Q_L = {:.0}, {:.0} N, Σ moment {moment:.0} vs {expected:.0} N·m: {verdict:?}",
+            out[0].left.q, out[1].left.q
+        );
         assert!((moment / expected - 1.0).abs() < 1e-3, "roll moment {moment} vs {expected}");
         assert_eq!(verdict.is_err(), lifts, "a = {a}: {verdict:?}");
         if lifts {
@@ -584,6 +608,10 @@ fn weight_transfer_balances_with_profile_levers() {
     }
     let a = v * v * kappa;
     let expected = -(h * 18000.0 + m.reference_radius(0) * 2500.0) * a;
-    eprintln!("S1002/UIC60: y = {:.3}, {:.3} mm; Σ roll moment {moment:.1} N·m, expected {expected:.1}", x[0] * 1e3, x[asm.wheelsets[1].iy] * 1e3);
+    eprintln!(
+        "S1002/UIC60: y = {:.3}, {:.3} mm; Σ roll moment {moment:.1} N·m, expected {expected:.1}",
+        x[0] * 1e3,
+        x[asm.wheelsets[1].iy] * 1e3
+    );
     assert!((moment / expected - 1.0).abs() < 1e-3, "{moment} vs {expected}");
 }

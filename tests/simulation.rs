@@ -1,7 +1,7 @@
 //! The simulation layer (what the FMU runs) against the analyses computed
 //! independently from the same matrices.
 
-use railfmu::dynamics::{curving, eigen, LinearModel};
+use railfmu::dynamics::{LinearModel, curving, eigen};
 use railfmu::simulation::{SimError, Simulation, StepOutcome};
 use railfmu::vehicle::{self, Assembly};
 

@@ -4,7 +4,7 @@
 //! finite difference of the `_rate` outputs, the steady-curve balance and
 //! the wheelset's spin equation.
 
-use railfmu::dynamics::{eigen, LinearModel};
+use railfmu::dynamics::{LinearModel, eigen};
 use railfmu::simulation::{Causality, Simulation, StepOutcome, Variability};
 use railfmu::vehicle::{self, Assembly, Description};
 
@@ -89,10 +89,8 @@ fn a_speed_change_rebuilds_the_linear_matrices() {
 fn acceleration_names(sim: &Simulation) -> Vec<(String, String)> {
     let names: Vec<String> = sim.variables().iter().map(|v| v.name.clone()).collect();
     let lateral: Vec<&String> = names.iter().filter(|n| n.ends_with(".y")).collect();
-    let acc: Vec<(String, String)> = names
-        .iter()
-        .filter_map(|n| n.strip_suffix(".ay").map(|stem| (n.clone(), format!("{stem}.y_rate"))))
-        .collect();
+    let acc: Vec<(String, String)> =
+        names.iter().filter_map(|n| n.strip_suffix(".ay").map(|stem| (n.clone(), format!("{stem}.y_rate")))).collect();
     assert_eq!(acc.len(), lateral.len(), "one acceleration per lateral coordinate: {acc:?}");
     for (a, rate) in &acc {
         assert!(names.contains(rate), "{a} without {rate}");

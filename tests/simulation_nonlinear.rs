@@ -48,7 +48,13 @@ fn small_motion_matches_the_linear_simulation() {
 fn traction_torque_through_the_simulation() {
     let mut sim = Simulation::new(nonlinear("shen-hedrick-elkins")).unwrap();
     let vr = |n: &str| sim.vr(n).unwrap_or_else(|| panic!("no {n}"));
-    let (t1, om, fxl, fxr, util) = (vr("wheelset[1].torque"), vr("wheelset[1].omega"), vr("wheelset[1].left.Fx"), vr("wheelset[1].right.Fx"), vr("wheelset[1].left.utilisation"));
+    let (t1, om, fxl, fxr, util) = (
+        vr("wheelset[1].torque"),
+        vr("wheelset[1].omega"),
+        vr("wheelset[1].left.Fx"),
+        vr("wheelset[1].right.Fx"),
+        vr("wheelset[1].left.utilisation"),
+    );
     let v = vr("V");
     sim.set_real(v, 20.0).unwrap();
     sim.initialize().unwrap();
@@ -76,7 +82,8 @@ fn traction_torque_through_the_simulation() {
 fn wheel_lift_terminates_the_simulation() {
     for (a, lifts) in [(3.0, false), (6.0, true)] {
         let mut d = vehicle::load("wickens-two-axle").unwrap();
-        d.contact = Some(railfmu::vehicle::ContactSpec { load_height: Some(1.8), ..railfmu::vehicle::ContactSpec::coned("shen-hedrick-elkins") });
+        d.contact =
+            Some(railfmu::vehicle::ContactSpec { load_height: Some(1.8), ..railfmu::vehicle::ContactSpec::coned("shen-hedrick-elkins") });
         let mut sim = Simulation::new(d).unwrap();
         let v = 30.0;
         sim.set_real(sim.vr("V").unwrap(), v).unwrap();

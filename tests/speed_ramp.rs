@@ -17,7 +17,7 @@
 //! Re λ is close to linear in V, which holds over a few m/s).
 
 use railfmu::dynamics::stability::{self, BifurcationKind};
-use railfmu::dynamics::{eigen, LinearModel};
+use railfmu::dynamics::{LinearModel, eigen};
 use railfmu::simulation::variables::is_nonlinear;
 use railfmu::simulation::{Simulation, StepOutcome};
 use railfmu::vehicle::{self, Assembly};
@@ -106,7 +106,13 @@ fn slow_ramp_grows_from_the_linear_bifurcation_speed() {
     let speed_at = |t: f64| v0 + rate * t;
     let (imin, &(t_min, a_min)) = peaks.iter().enumerate().min_by(|a, b| a.1.1.total_cmp(&b.1.1)).unwrap();
     let a_end = peaks.last().unwrap().1;
-    eprintln!("V_B = {vb:.2} m/s; smallest peak {:.3e} m at {:.2} m/s, last peak {:.3e} m at {:.2} m/s", a_min, speed_at(t_min), a_end, speed_at(peaks.last().unwrap().0));
+    eprintln!(
+        "V_B = {vb:.2} m/s; smallest peak {:.3e} m at {:.2} m/s, last peak {:.3e} m at {:.2} m/s",
+        a_min,
+        speed_at(t_min),
+        a_end,
+        speed_at(peaks.last().unwrap().0)
+    );
     assert!(imin > 5 && imin < peaks.len() - 5, "the envelope shrinks, then grows");
     assert!(a_end < 0.04, "small motions only (flange at 50 mm): {a_end} m");
     // Where the envelope becomes visible again (back at its starting size)

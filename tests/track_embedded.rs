@@ -20,9 +20,7 @@ use std::path::{Path, PathBuf};
 
 /// A fresh folder for one test.
 fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("track_embedded")
-        .join(name);
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join("track_embedded").join(name);
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
@@ -34,8 +32,7 @@ fn write_alignment(path: &Path) {
     let mut text = String::from("s_m,y0_m\n");
     for i in 0..=1200 {
         let s = 0.5 * i as f64;
-        let y0 = 1.0e-3 * (std::f64::consts::TAU * s / 23.0).sin()
-            + 0.5e-3 * (std::f64::consts::TAU * s / 61.0 + 1.0).sin();
+        let y0 = 1.0e-3 * (std::f64::consts::TAU * s / 23.0).sin() + 0.5e-3 * (std::f64::consts::TAU * s / 61.0 + 1.0).sin();
         text.push_str(&format!("{s},{y0:.9e}\n"));
     }
     std::fs::write(path, text).unwrap();
@@ -75,26 +72,14 @@ fade_in = 10.0
 /// time, as the FMU's fmi2DoStep does (a k·h computed apart differs from the
 /// sum of the steps in the last bits, and with it the distance s).
 fn run(sim: &mut Simulation, speed: f64, h: f64, n: usize) -> Vec<Vec<u64>> {
-    let outputs: Vec<u32> = sim
-        .variables()
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .map(|v| v.vr)
-        .collect();
+    let outputs: Vec<u32> = sim.variables().iter().filter(|v| v.causality == Causality::Output).map(|v| v.vr).collect();
     sim.set_real(sim.vr("V").unwrap(), speed).unwrap();
     sim.setup_experiment(None, 0.0).unwrap();
     sim.initialize().unwrap();
     (0..n)
         .map(|k| {
-            assert_eq!(
-                sim.do_step(sim.time(), h).unwrap(),
-                StepOutcome::Completed,
-                "step {k}"
-            );
-            outputs
-                .iter()
-                .map(|&vr| sim.value(vr).unwrap().to_bits())
-                .collect()
+            assert_eq!(sim.do_step(sim.time(), h).unwrap(), StepOutcome::Completed, "step {k}");
+            outputs.iter().map(|&vr| sim.value(vr).unwrap().to_bits()).collect()
         })
         .collect()
 }
@@ -102,20 +87,10 @@ fn run(sim: &mut Simulation, speed: f64, h: f64, n: usize) -> Vec<Vec<u64>> {
 /// Asserts two runs are the same bit for bit, naming the first difference.
 fn assert_same(a: &[Vec<u64>], b: &[Vec<u64>], sim: &Simulation, what: &str) {
     assert_eq!(a.len(), b.len(), "{what}: lengths");
-    let names: Vec<&str> = sim
-        .variables()
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .map(|v| v.name.as_str())
-        .collect();
+    let names: Vec<&str> = sim.variables().iter().filter(|v| v.causality == Causality::Output).map(|v| v.name.as_str()).collect();
     for (k, (x, y)) in a.iter().zip(b).enumerate() {
         if let Some(j) = (0..x.len()).find(|&j| x[j] != y[j]) {
-            panic!(
-                "{what}: step {k}, {}: {} vs {}",
-                names[j],
-                f64::from_bits(x[j]),
-                f64::from_bits(y[j])
-            );
+            panic!("{what}: step {k}, {}: {} vs {}", names[j], f64::from_bits(x[j]), f64::from_bits(y[j]));
         }
     }
 }
@@ -126,10 +101,7 @@ fn with_track_table(desc: &Description, track: &Path, dir: &Path, name: &str) ->
     let mut d = desc.clone();
     d.track = Some(TrackSpec::read(track).unwrap());
     let text = d.to_toml();
-    assert!(
-        text.contains("[[track.section]]") && text.contains("[track.irregularity]"),
-        "{text}"
-    );
+    assert!(text.contains("[[track.section]]") && text.contains("[track.irregularity]"), "{text}");
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
     vehicle::load(path.to_str().unwrap()).unwrap()
@@ -147,15 +119,7 @@ fn a_track_table_runs_as_set_track_bit_for_bit() {
         d
     };
     // Linear and nonlinear; 3 s at 30 m/s reach 20 m into the curve.
-    for (label, plain, h, n) in [
-        (
-            "linear",
-            vehicle::load("manchester-coach").unwrap(),
-            2e-3,
-            1500,
-        ),
-        ("nonlinear", coned, 5e-3, 600),
-    ] {
+    for (label, plain, h, n) in [("linear", vehicle::load("manchester-coach").unwrap(), 2e-3, 1500), ("nonlinear", coned, 5e-3, 600)] {
         let embedded = with_track_table(&plain, &track_file, &dir, &format!("{label}.toml"));
         let mut a = Simulation::new_in(embedded.clone(), &dir).unwrap();
         let mut b = Simulation::new_in(plain.clone(), &dir).unwrap();
@@ -170,12 +134,7 @@ fn a_track_table_runs_as_set_track_bit_for_bit() {
         // A later set_track replaces the [track]: straight track again.
         let mut replaced = Simulation::new_in(embedded, &dir).unwrap();
         replaced.set_track(Track::straight());
-        assert_same(
-            &run(&mut replaced, 30.0, h, n),
-            &rs,
-            &a,
-            &format!("{label}, replaced"),
-        );
+        assert_same(&run(&mut replaced, 30.0, h, n), &rs, &a, &format!("{label}, replaced"));
     }
 }
 
@@ -190,13 +149,8 @@ fn track_error(text: &str, dir: &Path) -> String {
             assert!(matches!(e, SimError::Track { .. }), "{e:?}");
             // Export checks the same, before writing anything.
             let out = dir.join("refused.fmu");
-            let err = railfmu::export::write_fmu_in(&d, dir, Path::new("no-library.so"), &out)
-                .expect_err("export accepted it");
-            assert_eq!(
-                err.to_string(),
-                e.to_string(),
-                "export and simulation say the same"
-            );
+            let err = railfmu::export::write_fmu_in(&d, dir, Path::new("no-library.so"), &out).expect_err("export accepted it");
+            assert_eq!(err.to_string(), e.to_string(), "export and simulation say the same");
             assert!(!out.exists());
             e.to_string()
         }
@@ -207,70 +161,29 @@ fn track_error(text: &str, dir: &Path) -> String {
 fn a_bad_track_field_is_named() {
     let dir = scratch("bad");
     let two = "[[section]]\nkind = \"tangent\"\nlength = 10\n";
-    let e = track_error(
-        &format!("{two}[[section]]\nkind = \"curve\"\nlength = 100\nradius = 0\n"),
-        &dir,
-    );
-    assert!(
-        e.starts_with(
-            "track.section[2].radius: 0 is not allowed in a curve: a finite, non-zero radius in m"
-        ),
-        "{e}"
-    );
-    let e = track_error(
-        &format!("{two}[[section]]\nkind = \"curve\"\nlength = 100\nradius = 500\ncant = 5.0\n"),
-        &dir,
-    );
-    assert!(
-        e.starts_with(
-            "track.section[2].cant: 5 is not allowed in a curve: a cant in rad within ±0.5"
-        ),
-        "{e}"
-    );
-    let e = track_error(
-        &format!("{two}[[section]]\nkind = \"transition\"\nlength = 10\n"),
-        &dir,
-    );
-    assert!(
-        e.starts_with("track.section[2]: transition: it is the last section"),
-        "{e}"
-    );
-    let e = track_error(
-        "[irregularity]\nspectrum = \"fra-class-4\"\ninterpolation = \"cubic\"\n",
-        &dir,
-    );
-    assert!(
-        e.starts_with("track.irregularity.interpolation: (given) is not allowed: only with `file`"),
-        "{e}"
-    );
+    let e = track_error(&format!("{two}[[section]]\nkind = \"curve\"\nlength = 100\nradius = 0\n"), &dir);
+    assert!(e.starts_with("track.section[2].radius: 0 is not allowed in a curve: a finite, non-zero radius in m"), "{e}");
+    let e = track_error(&format!("{two}[[section]]\nkind = \"curve\"\nlength = 100\nradius = 500\ncant = 5.0\n"), &dir);
+    assert!(e.starts_with("track.section[2].cant: 5 is not allowed in a curve: a cant in rad within ±0.5"), "{e}");
+    let e = track_error(&format!("{two}[[section]]\nkind = \"transition\"\nlength = 10\n"), &dir);
+    assert!(e.starts_with("track.section[2]: transition: it is the last section"), "{e}");
+    let e = track_error("[irregularity]\nspectrum = \"fra-class-4\"\ninterpolation = \"cubic\"\n", &dir);
+    assert!(e.starts_with("track.irregularity.interpolation: (given) is not allowed: only with `file`"), "{e}");
     let e = track_error("rail_centres = -1.5\n", &dir);
-    assert!(
-        e.starts_with("track.rail_centres: -1.5 is not allowed: a positive distance in m"),
-        "{e}"
-    );
+    assert!(e.starts_with("track.rail_centres: -1.5 is not allowed: a positive distance in m"), "{e}");
     // The alignment file: missing, and with s going back on line 4.
     let e = track_error("[irregularity]\nfile = \"missing.csv\"\n", &dir);
-    assert!(
-        e.starts_with("track.irregularity.file 'missing.csv': cannot read "),
-        "{e}"
-    );
-    assert!(
-        e.contains(&dir.join("missing.csv").display().to_string()),
-        "the path looked at: {e}"
-    );
+    assert!(e.starts_with("track.irregularity.file 'missing.csv': cannot read "), "{e}");
+    assert!(e.contains(&dir.join("missing.csv").display().to_string()), "the path looked at: {e}");
     std::fs::write(dir.join("back.csv"), "s y0\n0 0\n1 0.001\n0.5 0.002\n").unwrap();
     let e = track_error("[irregularity]\nfile = \"back.csv\"\n", &dir);
     assert!(
-        e.starts_with("track.irregularity.file 'back.csv': ")
-            && e.ends_with("back.csv line 4: s = 0.5 does not increase (previous s = 1)"),
+        e.starts_with("track.irregularity.file 'back.csv': ") && e.ends_with("back.csv line 4: s = 0.5 does not increase (previous s = 1)"),
         "{e}"
     );
     // A misspelt field is refused when the vehicle file is read, naming it.
-    let text = vehicle::load("wickens-two-axle").unwrap().to_toml()
-        + "\n[[track.section]]\nkind = \"curve\"\nlength = 10\nradiuss = 100\n";
-    let e = Description::from_toml(&text, "v.toml")
-        .expect_err("unknown field")
-        .to_string();
+    let text = vehicle::load("wickens-two-axle").unwrap().to_toml() + "\n[[track.section]]\nkind = \"curve\"\nlength = 10\nradiuss = 100\n";
+    let e = Description::from_toml(&text, "v.toml").expect_err("unknown field").to_string();
     assert!(e.contains("radiuss"), "{e}");
 }
 
@@ -293,49 +206,19 @@ fn export_with_a_track_round_trips_through_inspect() {
     let dir = scratch("round-trip");
     let track = track_files(&dir);
     let plain = dir.join("plain.fmu");
-    ok(
-        &railfmu_in(&dir, &["export", "manchester-coach", "-o", "plain.fmu"]),
-        "export without a track",
-    );
-    let out = ok(
-        &railfmu_in(
-            &dir,
-            &[
-                "export",
-                "manchester-coach",
-                "--track",
-                "tracks/curve.toml",
-                "-o",
-                "first.fmu",
-            ],
-        ),
-        "export --track",
-    );
+    ok(&railfmu_in(&dir, &["export", "manchester-coach", "-o", "plain.fmu"]), "export without a track");
+    let out = ok(&railfmu_in(&dir, &["export", "manchester-coach", "--track", "tracks/curve.toml", "-o", "first.fmu"]), "export --track");
     assert!(out.contains("with a track of 3 sections"), "{out}");
     let first = dir.join("first.fmu");
-    assert_ne!(
-        guid_of(&first),
-        guid_of(&plain),
-        "the embedded track changes the GUID"
-    );
+    assert_ne!(guid_of(&first), guid_of(&plain), "the embedded track changes the GUID");
     // The alignment file is in the FMU byte for byte, and the table names it there.
-    assert_eq!(
-        entry(&first, "resources/track/y0.csv"),
-        std::fs::read(dir.join("tracks/data/y0.csv")).unwrap()
-    );
+    assert_eq!(entry(&first, "resources/track/y0.csv"), std::fs::read(dir.join("tracks/data/y0.csv")).unwrap());
     let stored = String::from_utf8(entry(&first, "resources/vehicle.toml")).unwrap();
     let d = Description::from_toml(&stored, "stored").unwrap();
-    assert_eq!(
-        d.track.as_ref().unwrap().alignment_file(),
-        Some(Path::new("track/y0.csv"))
-    );
+    assert_eq!(d.track.as_ref().unwrap().alignment_file(), Some(Path::new("track/y0.csv")));
     let mut original = TrackSpec::read(&track).unwrap();
     original.irregularity.as_mut().unwrap().file = Some("track/y0.csv".into());
-    assert_eq!(
-        d.track.as_ref(),
-        Some(&original),
-        "the [track] is the track file"
-    );
+    assert_eq!(d.track.as_ref(), Some(&original), "the [track] is the track file");
 
     // inspect: the track in the summary, the alignment file checked.
     let text = ok(&railfmu_in(&dir, &["inspect", "first.fmu"]), "inspect");
@@ -343,20 +226,10 @@ fn export_with_a_track_round_trips_through_inspect() {
         text.contains("track        3 sections over 2070 m, curve radius 1000 m, measured alignment from resources/track/y0.csv"),
         "{text}"
     );
-    assert!(
-        text.contains("ok   track: track.irregularity.file: resources/track/y0.csv present"),
-        "{text}"
-    );
-    assert!(
-        text.contains("ok   builds: the vehicle and its track build from the FMU's resources"),
-        "{text}"
-    );
+    assert!(text.contains("ok   track: track.irregularity.file: resources/track/y0.csv present"), "{text}");
+    assert!(text.contains("ok   builds: the vehicle and its track build from the FMU's resources"), "{text}");
     assert!(text.contains("none failed"), "{text}");
-    let json: serde_json::Value = serde_json::from_str(&ok(
-        &railfmu_in(&dir, &["inspect", "first.fmu", "--json"]),
-        "--json",
-    ))
-    .unwrap();
+    let json: serde_json::Value = serde_json::from_str(&ok(&railfmu_in(&dir, &["inspect", "first.fmu", "--json"]), "--json")).unwrap();
     let t = &json["datasheet"]["track"];
     assert_eq!(t["curve_radii"], serde_json::json!([1000.0]));
     assert_eq!(t["irregularity"], "measured");
@@ -366,102 +239,40 @@ fn export_with_a_track_round_trips_through_inspect() {
 
     // The documentation page shows the sections.
     let page = String::from_utf8(entry(&first, "documentation/index.html")).unwrap();
-    assert!(
-        page.contains("<h3>Embedded track</h3>")
-            && page.contains("<td>section[3]</td><td>curve</td>"),
-        "page"
-    );
+    assert!(page.contains("<h3>Embedded track</h3>") && page.contains("<td>section[3]</td><td>curve</td>"), "page");
 
     // inspect --vehicle writes the [track] and the file back; exporting that gives the GUID again.
     std::fs::create_dir_all(dir.join("back")).unwrap();
-    ok(
-        &railfmu_in(
-            &dir,
-            &["inspect", "first.fmu", "--vehicle", "back/vehicle.toml"],
-        ),
-        "inspect --vehicle",
-    );
-    assert_eq!(
-        std::fs::read(dir.join("back/y0.csv")).unwrap(),
-        std::fs::read(dir.join("tracks/data/y0.csv")).unwrap()
-    );
-    ok(
-        &railfmu_in(&dir, &["export", "back/vehicle.toml", "-o", "again.fmu"]),
-        "re-export",
-    );
+    ok(&railfmu_in(&dir, &["inspect", "first.fmu", "--vehicle", "back/vehicle.toml"]), "inspect --vehicle");
+    assert_eq!(std::fs::read(dir.join("back/y0.csv")).unwrap(), std::fs::read(dir.join("tracks/data/y0.csv")).unwrap());
+    ok(&railfmu_in(&dir, &["export", "back/vehicle.toml", "-o", "again.fmu"]), "re-export");
     let again = dir.join("again.fmu");
-    assert_eq!(
-        guid_of(&again),
-        guid_of(&first),
-        "GUID changed in the round trip"
-    );
-    assert_eq!(
-        entry(&again, "resources/vehicle.toml"),
-        entry(&first, "resources/vehicle.toml")
-    );
-    assert_eq!(
-        entry(&again, "resources/track/y0.csv"),
-        entry(&first, "resources/track/y0.csv")
-    );
+    assert_eq!(guid_of(&again), guid_of(&first), "GUID changed in the round trip");
+    assert_eq!(entry(&again, "resources/vehicle.toml"), entry(&first, "resources/vehicle.toml"));
+    assert_eq!(entry(&again, "resources/track/y0.csv"), entry(&first, "resources/track/y0.csv"));
 
     // `simulate` runs the vehicle file's [track] unless told otherwise.
     let sim = |extra: &[&str]| {
-        let mut a = vec![
-            "simulate",
-            "back/vehicle.toml",
-            "--stop-time",
-            "3",
-            "--step",
-            "0.01",
-        ];
+        let mut a = vec!["simulate", "back/vehicle.toml", "--stop-time", "3", "--step", "0.01"];
         a.extend_from_slice(extra);
         ok(&railfmu_in(&dir, &a), "simulate")
     };
     let with_table = sim(&[]);
-    assert_eq!(
-        with_table,
-        sim(&["--track", "tracks/curve.toml"]),
-        "the [track] and the same --track run the same"
-    );
-    assert_ne!(
-        with_table,
-        sim(&["--radius", "-3000"]),
-        "--radius replaces the [track]"
-    );
+    assert_eq!(with_table, sim(&["--track", "tracks/curve.toml"]), "the [track] and the same --track run the same");
+    assert_ne!(with_table, sim(&["--radius", "-3000"]), "--radius replaces the [track]");
     let straight = dir.join("straight.toml");
     std::fs::write(&straight, "").unwrap();
-    let plain_run = ok(
-        &railfmu_in(
-            &dir,
-            &[
-                "simulate",
-                "manchester-coach",
-                "--stop-time",
-                "3",
-                "--step",
-                "0.01",
-            ],
-        ),
-        "plain",
-    );
-    assert_eq!(
-        sim(&["--track", "straight.toml"]),
-        plain_run,
-        "an empty --track replaces the [track] by straight track"
-    );
+    let plain_run = ok(&railfmu_in(&dir, &["simulate", "manchester-coach", "--stop-time", "3", "--step", "0.01"]), "plain");
+    assert_eq!(sim(&["--track", "straight.toml"]), plain_run, "an empty --track replaces the [track] by straight track");
 
     // The alignment file taken out: inspect fails the track check, and
     // --vehicle refuses to write a vehicle without it.
-    let files: Vec<_> = entries(&first)
-        .into_iter()
-        .filter(|(n, _)| n != "resources/track/y0.csv")
-        .collect();
+    let files: Vec<_> = entries(&first).into_iter().filter(|(n, _)| n != "resources/track/y0.csv").collect();
     {
         use std::io::Write;
         let mut z = zip::ZipWriter::new(std::fs::File::create(dir.join("no-file.fmu")).unwrap());
         for (n, d) in &files {
-            z.start_file(n.as_str(), zip::write::SimpleFileOptions::default())
-                .unwrap();
+            z.start_file(n.as_str(), zip::write::SimpleFileOptions::default()).unwrap();
             z.write_all(d).unwrap();
         }
         z.finish().unwrap();
@@ -471,11 +282,7 @@ fn export_with_a_track_round_trips_through_inspect() {
     assert_eq!(out.status.code(), Some(1), "{text}");
     assert!(text.contains("FAIL track: track.irregularity.file names resources/track/y0.csv, which is not in the FMU"), "{text}");
     let out = railfmu_in(&dir, &["inspect", "no-file.fmu", "--vehicle", "x.toml"]);
-    assert!(
-        String::from_utf8_lossy(&out.stderr).contains("track.irregularity.file"),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("track.irregularity.file"), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(!dir.join("x.toml").exists());
 }
 
@@ -484,20 +291,7 @@ fn the_fmu_runs_its_track_through_the_shared_library() {
     use fmi_common::{Fmu, Slave};
     let dir = scratch("host");
     let track = track_files(&dir);
-    ok(
-        &railfmu_in(
-            &dir,
-            &[
-                "export",
-                "manchester-coach",
-                "--track",
-                "tracks/curve.toml",
-                "-o",
-                "coach.fmu",
-            ],
-        ),
-        "export",
-    );
+    ok(&railfmu_in(&dir, &["export", "manchester-coach", "--track", "tracks/curve.toml", "-o", "coach.fmu"]), "export");
     // Unpacked into a folder with spaces, as a host does.
     let unpacked = dir.join("unpacked coach");
     for (name, data) in entries(&dir.join("coach.fmu")) {
@@ -507,22 +301,13 @@ fn the_fmu_runs_its_track_through_the_shared_library() {
     }
     let text = std::fs::read_to_string(unpacked.join("resources/vehicle.toml")).unwrap();
     let desc = Description::from_toml(&text, "vehicle.toml").unwrap();
-    let fmu = Fmu {
-        dir: unpacked,
-        guid: guid_of(&dir.join("coach.fmu")),
-        desc,
-    };
+    let fmu = Fmu { dir: unpacked, guid: guid_of(&dir.join("coach.fmu")), desc };
     let slave = Slave::new(&fmu, "coach on its track");
     let (speed, h, n) = (30.0, 5e-3, 800); // 4 s: 120 m, 50 m into the curve
     let mut lib = Simulation::new(vehicle::load("manchester-coach").unwrap()).unwrap();
     let vr_v = lib.vr("V").unwrap();
     slave.init(&[(vr_v, speed)], None);
-    let outputs: Vec<u32> = lib
-        .variables()
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .map(|v| v.vr)
-        .collect();
+    let outputs: Vec<u32> = lib.variables().iter().filter(|v| v.causality == Causality::Output).map(|v| v.vr).collect();
     let host = slave.run(0.0, h, n, &outputs);
     // The library with the track file given by set_track: the same, bit for bit.
     lib.set_track(Track::from_file(&track).unwrap());
@@ -532,19 +317,11 @@ fn the_fmu_runs_its_track_through_the_shared_library() {
     // uncompensated V²/R − g·φ0 = 0.507 m/s² (the alignment disturbs it; the
     // check with perfect alignment is tests/python/test_track_fmu.py), and
     // far from the straight track's 0.
-    let ay = outputs
-        .iter()
-        .position(|&vr| lib.variables()[vr as usize].name == "body.ay")
-        .unwrap();
+    let ay = outputs.iter().position(|&vr| lib.variables()[vr as usize].name == "body.ay").unwrap();
     let last = f64::from_bits(host[n - 1][ay]);
     assert!(last > 0.25, "body.ay {last} m/s² 50 m into the curve");
     // fmi2Reset starts the track again from s = 0.
     assert_eq!(slave.reset(), fmi_common::OK);
     slave.init(&[(vr_v, speed)], None);
-    assert_same(
-        &slave.run(0.0, h, n, &outputs),
-        &host,
-        &lib,
-        "after fmi2Reset",
-    );
+    assert_same(&slave.run(0.0, h, n, &outputs), &host, &lib, "after fmi2Reset");
 }

@@ -7,8 +7,7 @@ use std::f64::consts::TAU;
 
 use railfmu::track::irregularity::SplitMix64;
 use railfmu::track::{
-    Alignment, GeneratedAlignment, Interpolation, Irregularity, Layout, MeasuredAlignment, Spectrum, SpectrumName,
-    SynthesisOptions, Track,
+    Alignment, GeneratedAlignment, Interpolation, Irregularity, Layout, MeasuredAlignment, Spectrum, SpectrumName, SynthesisOptions, Track,
 };
 
 /// The published densities, typed in here from the sources independently of

@@ -2,9 +2,7 @@
 //! reverse curves, the centreline's offset against closed forms, balance
 //! speed and cant deficiency (THEORY §5), the book's curve entry (Wickens §7.6).
 
-use railfmu::track::{
-    CantShape, G, Layout, Section, Track, TrackError, TransitionShape, balance_cant, balance_speed,
-};
+use railfmu::track::{CantShape, G, Layout, Section, Track, TrackError, TransitionShape, balance_cant, balance_speed};
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol
@@ -13,12 +11,9 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 #[test]
 fn linear_transition_ramps_curvature_linearly_from_zero_to_one_over_r() {
     let (t, l, r) = (50.0, 20.0, 225.0);
-    let track = Track::from_sections(&[
-        Section::tangent(t),
-        Section::transition(l, TransitionShape::Linear),
-        Section::curve(100.0, r, 0.08),
-    ])
-    .unwrap();
+    let track =
+        Track::from_sections(&[Section::tangent(t), Section::transition(l, TransitionShape::Linear), Section::curve(100.0, r, 0.08)])
+            .unwrap();
     for i in 0..=40 {
         let u = i as f64 / 40.0;
         let p = track.at(t + u * l);
@@ -57,12 +52,8 @@ fn parabola_curvature(x: f64, rt: f64, l: f64) -> f64 {
 #[test]
 fn cubic_parabola_transition_matches_the_closed_form_curvature() {
     let (t, l, r) = (30.0, 20.0, 225.0);
-    let track = Track::from_sections(&[
-        Section::tangent(t),
-        Section::transition(l, TransitionShape::Cubic),
-        Section::curve(100.0, r, 0.0),
-    ])
-    .unwrap();
+    let track = Track::from_sections(&[Section::tangent(t), Section::transition(l, TransitionShape::Cubic), Section::curve(100.0, r, 0.0)])
+        .unwrap();
     let rt = parabola_radius(r, l);
     // The parabola is slightly sharper than the curve so that it ends on it:
     // (L/2R)² ≈ 0.002 gives about 0.3 %.
@@ -206,12 +197,8 @@ fn reverse_curves_change_sign() {
 
     // With a tangent between, and abruptly without anything (allowed: the
     // curvature then jumps at the joint, as the layout says).
-    let with_tangent = Track::from_sections(&[
-        Section::curve(50.0, 400.0, 0.0),
-        Section::tangent(10.0),
-        Section::curve(50.0, -400.0, 0.0),
-    ])
-    .unwrap();
+    let with_tangent =
+        Track::from_sections(&[Section::curve(50.0, 400.0, 0.0), Section::tangent(10.0), Section::curve(50.0, -400.0, 0.0)]).unwrap();
     assert_eq!(with_tangent.at(55.0).curvature, 0.0);
     assert!(with_tangent.at(49.0).curvature > 0.0 && with_tangent.at(61.0).curvature < 0.0);
     let abrupt = Track::from_sections(&[Section::curve(50.0, 400.0, 0.0), Section::curve(50.0, -400.0, 0.0)]).unwrap();
@@ -221,7 +208,12 @@ fn reverse_curves_change_sign() {
 
 #[test]
 fn before_the_start_and_beyond_the_end() {
-    let entry = Track::from_sections(&[Section::tangent(10.0), Section::transition(20.0, TransitionShape::Linear), Section::curve(30.0, 250.0, 0.05)]).unwrap();
+    let entry = Track::from_sections(&[
+        Section::tangent(10.0),
+        Section::transition(20.0, TransitionShape::Linear),
+        Section::curve(30.0, 250.0, 0.05),
+    ])
+    .unwrap();
     assert_eq!(entry.length(), 60.0);
     let p = entry.at(-40.0);
     assert_eq!((p.curvature, p.cant), (0.0, 0.0));
@@ -231,7 +223,12 @@ fn before_the_start_and_beyond_the_end() {
         assert_eq!((p.curvature, p.curvature_rate, p.cant, p.cant_rate), (1.0 / 250.0, 0.0, 0.05, 0.0), "s = {s}");
     }
     // A layout starting on a curve: the curve extends backwards.
-    let on_curve = Track::from_sections(&[Section::curve(100.0, -350.0, -0.02), Section::transition(20.0, TransitionShape::Linear), Section::tangent(5.0)]).unwrap();
+    let on_curve = Track::from_sections(&[
+        Section::curve(100.0, -350.0, -0.02),
+        Section::transition(20.0, TransitionShape::Linear),
+        Section::tangent(5.0),
+    ])
+    .unwrap();
     assert_eq!(on_curve.at(-10.0).curvature, -1.0 / 350.0);
     assert_eq!(on_curve.at(-10.0).cant, -0.02);
     assert!(close(on_curve.lateral_offset(-10.0), -100.0 / (2.0 * 350.0), 1e-15));

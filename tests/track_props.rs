@@ -6,17 +6,12 @@ use std::sync::OnceLock;
 
 use proptest::prelude::*;
 use railfmu::track::{
-    Alignment, CantShape, GeneratedAlignment, Interpolation, Irregularity, Layout, MeasuredAlignment, Section, Spectrum,
-    SynthesisOptions, Track, TransitionShape,
+    Alignment, CantShape, GeneratedAlignment, Interpolation, Irregularity, Layout, MeasuredAlignment, Section, Spectrum, SynthesisOptions,
+    Track, TransitionShape,
 };
 
 fn shape() -> impl Strategy<Value = TransitionShape> {
-    prop_oneof![
-        Just(TransitionShape::Linear),
-        Just(TransitionShape::Cubic),
-        Just(TransitionShape::Cosine),
-        Just(TransitionShape::Bloss)
-    ]
+    prop_oneof![Just(TransitionShape::Linear), Just(TransitionShape::Cubic), Just(TransitionShape::Cosine), Just(TransitionShape::Bloss)]
 }
 
 fn cant_shape() -> impl Strategy<Value = CantShape> {
@@ -34,8 +29,11 @@ fn section() -> impl Strategy<Value = Section> {
     prop_oneof![
         length.clone().prop_map(Section::tangent),
         (length.clone(), shape(), cant_shape()).prop_map(|(length, shape, cant_shape)| Section::Transition { length, shape, cant_shape }),
-        (length, 5.0f64..1e5, any::<bool>(), -0.2f64..0.2)
-            .prop_map(|(length, r, left, cant)| Section::curve(length, if left { r } else { -r }, cant)),
+        (length, 5.0f64..1e5, any::<bool>(), -0.2f64..0.2).prop_map(|(length, r, left, cant)| Section::curve(
+            length,
+            if left { r } else { -r },
+            cant
+        )),
     ]
 }
 
@@ -99,12 +97,7 @@ fn irregularity() -> impl Strategy<Value = Irregularity> {
 }
 
 fn any_finite() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        -1e4f64..1e4,
-        prop::num::f64::NORMAL | prop::num::f64::SUBNORMAL | prop::num::f64::ZERO,
-        Just(f64::MAX),
-        Just(f64::MIN),
-    ]
+    prop_oneof![-1e4f64..1e4, prop::num::f64::NORMAL | prop::num::f64::SUBNORMAL | prop::num::f64::ZERO, Just(f64::MAX), Just(f64::MIN),]
 }
 
 proptest! {

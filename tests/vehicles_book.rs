@@ -3,9 +3,9 @@
 //! is quoted from the book (table or text) or computed here from a formula
 //! that does not use the assembly; the source is named at each test.
 
-use railfmu::dynamics::{eigen, stability, LinearModel};
-use railfmu::vehicle::{self, Assembly, Description};
 use nalgebra::Complex;
+use railfmu::dynamics::{LinearModel, eigen, stability};
+use railfmu::vehicle::{self, Assembly, Description};
 
 fn load(name: &str, settings: &[(&str, f64)]) -> Description {
     let mut d = vehicle::load(name).unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -65,18 +65,40 @@ fn destabilising(m: &LinearModel, vmax: f64) -> Vec<stability::Bifurcation> {
 fn articulated_3_reproduces_table_8_2() {
     let m = model(&load("wickens-articulated-3", &[]));
     let book: [(f64, f64); 19] = [
-        (-1398.0, 0.0), (-1392.0, 0.0), (-1383.0, 0.0), (-1331.0, 0.0), (-1331.0, 0.0), (-1331.0, 0.0),
-        (-0.6423, 45.74), (-2.368, 22.60), (-14.18, 0.0), (-2.909, 10.40), (-2.259, 8.833),
-        (-2.162, 8.801), (-3.820, 7.333), (0.2710, 5.210), (-0.8677, 5.601), (-2.542, 0.0),
-        (-3.199, 4.351), (-1.303, 3.329), (-3.162, 4.389),
+        (-1398.0, 0.0),
+        (-1392.0, 0.0),
+        (-1383.0, 0.0),
+        (-1331.0, 0.0),
+        (-1331.0, 0.0),
+        (-1331.0, 0.0),
+        (-0.6423, 45.74),
+        (-2.368, 22.60),
+        (-14.18, 0.0),
+        (-2.909, 10.40),
+        (-2.259, 8.833),
+        (-2.162, 8.801),
+        (-3.820, 7.333),
+        (0.2710, 5.210),
+        (-0.8677, 5.601),
+        (-2.542, 0.0),
+        (-3.199, 4.351),
+        (-1.303, 3.329),
+        (-3.162, 4.389),
     ];
     let ev = eigen::eigenvalues(&m, 10.0);
     assert_eq!(ev.len(), 30);
     assert_matches_one_to_one("Table 8.2, V = 10 m/s", &ev, &book, 1e-3);
 
     let wheels_fixed: [(f64, f64); 9] = [
-        (-0.02164, 45.83), (-2.445, 22.60), (-2.909, 10.40), (-2.181, 8.927), (-2.165, 8.797),
-        (-0.2211, 7.246), (-3.266, 4.448), (-1.317, 3.305), (-3.012, 4.471),
+        (-0.02164, 45.83),
+        (-2.445, 22.60),
+        (-2.909, 10.40),
+        (-2.181, 8.927),
+        (-2.165, 8.797),
+        (-0.2211, 7.246),
+        (-3.266, 4.448),
+        (-1.317, 3.305),
+        (-3.012, 4.471),
     ];
     let wf = eigen::wheels_fixed_eigenvalues(&m);
     assert_eq!(wf.len(), 18);
@@ -270,11 +292,7 @@ fn articulated_4_with_20_kns_per_m_on_every_wheelset_matches_section_8_5() {
 fn articulated_4_self_steered_low_speed_roots_of_section_8_5() {
     let m = model(&load("wickens-articulated-4-self-steered", &[]));
     let (e1, e2) = (eigen::eigenvalues(&m, 1.0), eigen::eigenvalues(&m, 2.0));
-    let proportional: Vec<Complex<f64>> = e1
-        .iter()
-        .copied()
-        .filter(|e| e.norm() < 20.0 && closest(&e2, e * 2.0) < 0.03)
-        .collect();
+    let proportional: Vec<Complex<f64>> = e1.iter().copied().filter(|e| e.norm() < 20.0 && closest(&e2, e * 2.0) < 0.03).collect();
     let real = proportional.iter().filter(|e| e.im == 0.0).count();
     assert_eq!((proportional.len(), real), (8, 4), "roots ∝ V: {proportional:?}");
     assert!(proportional.iter().all(|e| e.re < 0.0));
@@ -338,10 +356,7 @@ fn two_axle_rigid_kinematic_frequency_is_klingels() {
 /// two kinematic oscillations at Klingel's frequency (as above), 1 %.
 #[test]
 fn bogie_vehicle_rigid_bogies_have_klingels_frequency() {
-    let desc = load(
-        "wickens-bogie-vehicle",
-        &[("ky1", 1e10), ("kpsi1", 1e11), ("ky2", 0.0), ("kpsi2", 0.0), ("cy2", 0.0), ("cpsi2", 0.0)],
-    );
+    let desc = load("wickens-bogie-vehicle", &[("ky1", 1e10), ("kpsi1", 1e11), ("ky2", 0.0), ("kpsi2", 0.0), ("cy2", 0.0), ("cpsi2", 0.0)]);
     let p = |n: &str| param(&desc, n);
     let v = 1.0;
     let expected = rigid_truck_frequency(v, p("lambda"), p("l"), p("r0"), p("h"), p("f11"), p("f22"));
@@ -524,9 +539,7 @@ stiffness = 1e13
     let f = param(&held, "f11");
     let mut common: Vec<(&str, f64)> = SIMPLIFIED.to_vec();
     common.extend([("f22", f), ("ky1", 1e11), ("ky2", 0.0)]);
-    for (steered, big, zero, which, coefficient) in
-        [("outer", "ka", "kb", "f1", "rho"), ("inner", "kb", "ka", "f2", "sigma")]
-    {
+    for (steered, big, zero, which, coefficient) in [("outer", "ka", "kb", "f1", "rho"), ("inner", "kb", "ka", "f2", "sigma")] {
         let mut d = held.clone();
         for (k, v) in common.iter().chain([(big, 1e11), (zero, 0.0)].iter()) {
             d.set(k, *v).unwrap();
@@ -546,8 +559,11 @@ stiffness = 1e13
                 divergent.iter().map(|md| (md.value, &md.label)).collect::<Vec<_>>()
             );
             if diverges {
-                assert!(divergent[0].label.contains(which) || divergent[0].label.contains(if which == "f1" { "w1" } else { "w4" }),
-                    "the divergence is in bogie {which}: {}", divergent[0].label);
+                assert!(
+                    divergent[0].label.contains(which) || divergent[0].label.contains(if which == "f1" { "w1" } else { "w4" }),
+                    "the divergence is in bogie {which}: {}",
+                    divergent[0].label
+                );
             }
         }
     }
@@ -565,8 +581,14 @@ stiffness = 1e13
 #[test]
 fn manchester_coach_wheel_rail_parameters_come_from_the_profiles() {
     use railfmu::contact::{
-        conicity, geometry::WheelsetGeometry, hertz, kalker::ContactPatch, profile::{CurveOptions, ProfileKind},
-        read::read_profile, setup::{ContactSetup, WheelSpacing}, table::{ContactTable, TableOptions},
+        conicity,
+        geometry::WheelsetGeometry,
+        hertz,
+        kalker::ContactPatch,
+        profile::{CurveOptions, ProfileKind},
+        read::read_profile,
+        setup::{ContactSetup, WheelSpacing},
+        table::{ContactTable, TableOptions},
     };
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/profiles");
     let wheel = read_profile(&dir.join("MBench_S1002_v3.prw"), Some(ProfileKind::Wheel)).unwrap();
@@ -625,10 +647,7 @@ fn manchester_coach_stable_at_30_and_hunts_at_a_plausible_speed() {
     assert!(!above_30.is_empty(), "no instability between 30 and 120 m/s");
     let v = above_30[0].speed;
     assert!(v > 40.0, "V_B = {v} m/s");
-    let crossing = stability::modes(&m, v, true)
-        .into_iter()
-        .min_by(|a, b| a.value.re.abs().total_cmp(&b.value.re.abs()))
-        .unwrap();
+    let crossing = stability::modes(&m, v, true).into_iter().min_by(|a, b| a.value.re.abs().total_cmp(&b.value.re.abs())).unwrap();
     assert!(crossing.value.im.abs() > 1.0, "oscillatory: {}", crossing.value);
     let p = |n: &str| param(&desc, n);
     let rigid = rigid_truck_frequency(v, p("lambda"), p("l"), p("r0"), p("h"), p("f11"), p("f22"));

@@ -1,7 +1,7 @@
 //! `railfmu critical-speed`: every bifurcation speed up to vmax.
 
-use super::common::{check_speed, VehicleArgs};
 use super::CliResult;
+use super::common::{VehicleArgs, check_speed};
 use railfmu::dynamics::stability;
 
 /// Arguments of `railfmu critical-speed`.

@@ -1,7 +1,7 @@
 //! `railfmu curving`: linear steady curving.
 
-use super::common::{check_speed, VehicleArgs};
 use super::CliResult;
+use super::common::{VehicleArgs, check_speed};
 use railfmu::dynamics::curving;
 
 /// Arguments of `railfmu curving`.
@@ -45,7 +45,8 @@ pub fn run(args: &Args) -> CliResult {
         })
         .collect();
     let elements: Vec<serde_json::Value> = c.element_forces.iter().map(|(n, f)| serde_json::json!({"name": n, "force": f})).collect();
-    let coords: serde_json::Map<String, serde_json::Value> = model.names.iter().cloned().zip(c.q.iter().map(|v| serde_json::json!(v))).collect();
+    let coords: serde_json::Map<String, serde_json::Value> =
+        model.names.iter().cloned().zip(c.q.iter().map(|v| serde_json::json!(v))).collect();
     if args.json {
         let out = serde_json::json!({"vehicle": desc.name, "radius": args.radius, "curvature": c.curvature, "cant": c.cant,
             "speed": speed, "cant_deficiency": c.cant_deficiency, "perfect_steering": c.perfect_steering,
@@ -53,11 +54,26 @@ pub fn run(args: &Args) -> CliResult {
         println!("{}", serde_json::to_string_pretty(&out)?);
         return Ok(());
     }
-    println!("{} on R = {} m, cant {} rad, V = {speed} m/s: cant deficiency {:.3} m/s²", desc.name, args.radius, args.cant, c.cant_deficiency);
-    println!("{:>9} {:>10} {:>10} {:>13} {:>10} {:>10} {:>10} {:>10}", "wheelset", "y (mm)", "psi (mrad)", "rolling (mm)", "FxL (kN)", "FxR (kN)", "FyL (kN)", "FyR (kN)");
+    println!(
+        "{} on R = {} m, cant {} rad, V = {speed} m/s: cant deficiency {:.3} m/s²",
+        desc.name, args.radius, args.cant, c.cant_deficiency
+    );
+    println!(
+        "{:>9} {:>10} {:>10} {:>13} {:>10} {:>10} {:>10} {:>10}",
+        "wheelset", "y (mm)", "psi (mrad)", "rolling (mm)", "FxL (kN)", "FxR (kN)", "FyL (kN)", "FyR (kN)"
+    );
     for (k, w) in c.wheelsets.iter().enumerate() {
-        println!("{:>9} {:>10.3} {:>10.4} {:>13.3} {:>10.3} {:>10.3} {:>10.3} {:>10.3}", k + 1, w.y * 1e3, w.psi * 1e3, w.rolling_line * 1e3,
-            w.fx[0] / 1e3, w.fx[1] / 1e3, w.fy[0] / 1e3, w.fy[1] / 1e3);
+        println!(
+            "{:>9} {:>10.3} {:>10.4} {:>13.3} {:>10.3} {:>10.3} {:>10.3} {:>10.3}",
+            k + 1,
+            w.y * 1e3,
+            w.psi * 1e3,
+            w.rolling_line * 1e3,
+            w.fx[0] / 1e3,
+            w.fx[1] / 1e3,
+            w.fy[0] / 1e3,
+            w.fy[1] / 1e3
+        );
     }
     println!("suspension forces:");
     for (n, f) in &c.element_forces {

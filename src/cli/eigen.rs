@@ -1,7 +1,7 @@
 //! `railfmu eigen`: modes of the linear vehicle at one speed.
 
-use super::common::{check_speed, VehicleArgs};
 use super::CliResult;
+use super::common::{VehicleArgs, check_speed};
 use railfmu::dynamics::{eigen, stability};
 
 /// Arguments of `railfmu eigen`.
@@ -57,7 +57,14 @@ pub fn run(args: &Args) -> CliResult {
     println!("{:>13} {:>12} {:>9} {:>8}  label", "re (1/s)", "im (rad/s)", "f (Hz)", "zeta");
     for m in &modes {
         let g = |k: &str| m[k].as_f64().unwrap_or(f64::NAN);
-        println!("{:>13.4} {:>12.4} {:>9.4} {:>8.4}  {}", g("re"), g("im"), g("frequency_hz"), g("damping_ratio"), m["label"].as_str().unwrap_or(""));
+        println!(
+            "{:>13.4} {:>12.4} {:>9.4} {:>8.4}  {}",
+            g("re"),
+            g("im"),
+            g("frequency_hz"),
+            g("damping_ratio"),
+            m["label"].as_str().unwrap_or("")
+        );
     }
     Ok(())
 }

@@ -146,7 +146,11 @@ fn load(path: &Path, kind: ProfileKind, option: &str) -> Result<Profile, String>
         ProfileKind::Rail => ext.eq_ignore_ascii_case("prw"),
     };
     if wrong {
-        return Err(format!("{option} {}: this is a {} profile file", path.display(), if kind == ProfileKind::Wheel { "rail" } else { "wheel" }));
+        return Err(format!(
+            "{option} {}: this is a {} profile file",
+            path.display(),
+            if kind == ProfileKind::Wheel { "rail" } else { "wheel" }
+        ));
     }
     Ok(p)
 }
@@ -262,7 +266,8 @@ fn print_text(args: &Args, setup: &ContactSetup, incl: &Inclination, r: &Geometr
     println!();
     println!("equivalent conicity (EN 15302 harmonic linearisation of Δr; Klingel wavelength):");
     for p in &r.equivalent_conicity {
-        let k = r.klingel_conicity.iter().find(|k| k.amplitude == p.amplitude).map(|k| format!("{:.3}", k.value)).unwrap_or_else(|| "—".into());
+        let k =
+            r.klingel_conicity.iter().find(|k| k.amplitude == p.amplitude).map(|k| format!("{:.3}", k.value)).unwrap_or_else(|| "—".into());
         println!("  amplitude {:.0} mm: λe = {:.3}   (Klingel {k})", p.amplitude * 1e3, p.value);
     }
     let fc = |v: Option<f64>| v.map(|v| format!("{:.2} mm", v * 1e3)).unwrap_or_else(|| "no flange contact within the table".into());
@@ -327,7 +332,12 @@ mod plot {
         e.to_string()
     }
 
-    fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, g: &WheelsetGeometry, t: &ContactTable, r: &GeometryReport) -> Result<(), String> {
+    fn draw<DB: DrawingBackend>(
+        root: DrawingArea<DB, Shift>,
+        g: &WheelsetGeometry,
+        t: &ContactTable,
+        r: &GeometryReport,
+    ) -> Result<(), String> {
         root.fill(&WHITE).map_err(err)?;
         let (top, bottom) = root.split_vertically(480);
         let top = top.split_evenly((1, 2));
@@ -346,7 +356,10 @@ mod plot {
             .build_cartesian_2d(-ymax_mm..ymax_mm, -dmax..dmax)
             .map_err(err)?;
         c.configure_mesh().x_desc("wheelset lateral displacement y (mm)").y_desc("Δr (mm)").draw().map_err(err)?;
-        c.draw_series(LineSeries::new(dr, BLUE.stroke_width(2))).map_err(err)?.label("Δr(y)").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
+        c.draw_series(LineSeries::new(dr, BLUE.stroke_width(2)))
+            .map_err(err)?
+            .label("Δr(y)")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
         for p in &r.equivalent_conicity {
             let lam = p.value;
             c.draw_series(LineSeries::new(
@@ -359,7 +372,12 @@ mod plot {
             .map_err(err)?
             .label("2λe·y at 2, 3, 4 mm")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.5)));
-        c.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(err)?;
+        c.configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
 
         // Contact angles.
         let dl: Vec<(f64, f64)> = t.rows.iter().map(|w| (w.y * 1e3, w.delta_left.to_degrees())).collect();
@@ -373,14 +391,26 @@ mod plot {
             .build_cartesian_2d(-ymax_mm..ymax_mm, 0.0..amax)
             .map_err(err)?;
         c.configure_mesh().x_desc("wheelset lateral displacement y (mm)").y_desc("δ (deg)").draw().map_err(err)?;
-        c.draw_series(LineSeries::new(dl, RED.stroke_width(2))).map_err(err)?.label("δ left").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
-        c.draw_series(LineSeries::new(drr, BLUE.stroke_width(2))).map_err(err)?.label("δ right").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
-        c.configure_series_labels().position(SeriesLabelPosition::UpperMiddle).background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(err)?;
+        c.draw_series(LineSeries::new(dl, RED.stroke_width(2)))
+            .map_err(err)?
+            .label("δ left")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
+        c.draw_series(LineSeries::new(drr, BLUE.stroke_width(2)))
+            .map_err(err)?
+            .label("δ right")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
+        c.configure_series_labels()
+            .position(SeriesLabelPosition::UpperMiddle)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
 
         // Contact points on the wheel profile (left wheel: circles, right: crosses).
         let side = &g.left;
         let (wlo, whi) = side.wheel.domain();
-        let wheel: Vec<(f64, f64)> = (0..=600).map(|i| wlo + (whi - wlo) * i as f64 / 600.0).map(|s| (s * 1e3, -side.wheel.eval(s).z * 1e3)).collect();
+        let wheel: Vec<(f64, f64)> =
+            (0..=600).map(|i| wlo + (whi - wlo) * i as f64 / 600.0).map(|s| (s * 1e3, -side.wheel.eval(s).z * 1e3)).collect();
         let (zlo, zhi) = wheel.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.1), b.max(p.1)));
         let mut c = ChartBuilder::on(&bottom[0])
             .caption("contact points on the wheel (● left, × right wheel)", font)
@@ -392,15 +422,22 @@ mod plot {
         c.configure_mesh().x_desc("wheel profile y (mm, field side +)").y_desc("−z = r_nom − r (mm)").draw().map_err(err)?;
         c.draw_series(LineSeries::new(wheel, BLACK.stroke_width(2))).map_err(err)?;
         let ymax = t.ymax();
-        c.draw_series(t.rows.iter().map(|w| Circle::new((w.wheel_y_left * 1e3, -g.left.wheel.eval(w.wheel_y_left).z * 1e3), 4, colour(w.y, ymax).filled())))
-            .map_err(err)?;
-        c.draw_series(t.rows.iter().map(|w| Cross::new((w.wheel_y_right * 1e3, -g.right.wheel.eval(w.wheel_y_right).z * 1e3), 5, colour(-w.y, ymax).stroke_width(2))))
-            .map_err(err)?;
+        c.draw_series(
+            t.rows
+                .iter()
+                .map(|w| Circle::new((w.wheel_y_left * 1e3, -g.left.wheel.eval(w.wheel_y_left).z * 1e3), 4, colour(w.y, ymax).filled())),
+        )
+        .map_err(err)?;
+        c.draw_series(t.rows.iter().map(|w| {
+            Cross::new((w.wheel_y_right * 1e3, -g.right.wheel.eval(w.wheel_y_right).z * 1e3), 5, colour(-w.y, ymax).stroke_width(2))
+        }))
+        .map_err(err)?;
 
         // Contact points on the rail profile.
         let rail = &g.left;
         let (rlo, rhi) = rail.rail.domain();
-        let prof: Vec<(f64, f64)> = (0..=600).map(|i| rlo + (rhi - rlo) * i as f64 / 600.0).map(|u| (u * 1e3, -rail.rail.eval(u).z * 1e3)).collect();
+        let prof: Vec<(f64, f64)> =
+            (0..=600).map(|i| rlo + (rhi - rlo) * i as f64 / 600.0).map(|u| (u * 1e3, -rail.rail.eval(u).z * 1e3)).collect();
         let (zlo, zhi) = prof.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.1), b.max(p.1)));
         let mut c = ChartBuilder::on(&bottom[1])
             .caption("on the rail, inclined as used (colour: shift towards the flange, blue −ymax … red +ymax)", ("sans-serif", 19))
@@ -411,10 +448,16 @@ mod plot {
             .map_err(err)?;
         c.configure_mesh().x_desc("rail profile y (mm, field side +)").y_desc("−z (mm, up from the rail top)").draw().map_err(err)?;
         c.draw_series(LineSeries::new(prof, BLACK.stroke_width(2))).map_err(err)?;
-        c.draw_series(t.rows.iter().map(|w| Circle::new((w.rail_y_left * 1e3, -g.left.rail.eval(w.rail_y_left).z * 1e3), 4, colour(w.y, ymax).filled())))
-            .map_err(err)?;
-        c.draw_series(t.rows.iter().map(|w| Cross::new((w.rail_y_right * 1e3, -g.right.rail.eval(w.rail_y_right).z * 1e3), 5, colour(-w.y, ymax).stroke_width(2))))
-            .map_err(err)?;
+        c.draw_series(
+            t.rows
+                .iter()
+                .map(|w| Circle::new((w.rail_y_left * 1e3, -g.left.rail.eval(w.rail_y_left).z * 1e3), 4, colour(w.y, ymax).filled())),
+        )
+        .map_err(err)?;
+        c.draw_series(t.rows.iter().map(|w| {
+            Cross::new((w.rail_y_right * 1e3, -g.right.rail.eval(w.rail_y_right).z * 1e3), 5, colour(-w.y, ymax).stroke_width(2))
+        }))
+        .map_err(err)?;
         root.present().map_err(err)?;
         Ok(())
     }

@@ -2,9 +2,9 @@
 //! nonlinear critical speed and the bifurcation diagram (method in
 //! [`railfmu::dynamics::hunting`]).
 
-use super::common::{check_speed, VehicleArgs};
-use super::plot::{self, Chart, Series};
 use super::CliResult;
+use super::common::{VehicleArgs, check_speed};
+use super::plot::{self, Chart, Series};
 use railfmu::dynamics::hunting::{self, Cycle, Options, Outcome, Progress};
 use railfmu::dynamics::nonlinear::NonlinearModel;
 use railfmu::dynamics::stability::{self, BifurcationKind};
@@ -102,7 +102,9 @@ pub fn run(args: &Args) -> CliResult {
     }
     let profiles = contact.wheel.is_some();
     if profiles {
-        eprintln!("note: V_B comes from the wheelsets' linearised parameters (r0, lambda, delta0, epsilon), not from the wheel and rail profiles");
+        eprintln!(
+            "note: V_B comes from the wheelsets' linearised parameters (r0, lambda, delta0, epsilon), not from the wheel and rail profiles"
+        );
     }
 
     let mut opts = Options::new(v_low, v_high, asm.wheelsets[0].iy);
@@ -123,11 +125,9 @@ pub fn run(args: &Args) -> CliResult {
                 outcome_word(c),
                 c.time
             ),
-            Progress::Refine(c, (hi, lo)) => eprintln!(
-                "[{el:6.1} s] bisection {:7.2} m/s: {}; bracket {lo:.2}–{hi:.2} m/s",
-                c.speed,
-                outcome_word(c)
-            ),
+            Progress::Refine(c, (hi, lo)) => {
+                eprintln!("[{el:6.1} s] bisection {:7.2} m/s: {}; bracket {lo:.2}–{hi:.2} m/s", c.speed, outcome_word(c))
+            }
         }
     };
     let branch = hunting::continuation(&model, &opts, &mut report)?;
@@ -148,7 +148,8 @@ pub fn run(args: &Args) -> CliResult {
             let v_end = (vnc - 10.0).max(0.5 * vnc);
             eprintln!("ramp from {:.2} to {v_end:.2} m/s at {rate} m/s² ...", start.speed);
             let mut x = start.state.clone();
-            let r = hunting::ramp(&model, start.speed, v_end, rate, opts.mu, opts.observed, &mut x, opts.settle.sample_step, opts.tolerance)?;
+            let r =
+                hunting::ramp(&model, start.speed, v_end, rate, opts.mu, opts.observed, &mut x, opts.settle.sample_step, opts.tolerance)?;
             let trace: Vec<(f64, f64)> = r.periods.iter().map(|p| (p.speed, p.amplitude * 1e3)).collect();
             Some((rate, start.speed, r.collapse_speed, trace))
         }
@@ -199,10 +200,12 @@ pub fn run(args: &Args) -> CliResult {
         }
     }
     if let Some(p) = &args.plot {
-        let alive: Vec<(f64, f64)> = branch.points.iter().chain(&branch.refinement).filter(|c| c.survives()).map(|c| (c.speed, c.amplitude * 1e3)).collect();
+        let alive: Vec<(f64, f64)> =
+            branch.points.iter().chain(&branch.refinement).filter(|c| c.survives()).map(|c| (c.speed, c.amplitude * 1e3)).collect();
         let mut alive_sorted = alive.clone();
         alive_sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let dead: Vec<(f64, f64)> = branch.points.iter().chain(&branch.refinement).filter(|c| !c.survives()).map(|c| (c.speed, 0.0)).collect();
+        let dead: Vec<(f64, f64)> =
+            branch.points.iter().chain(&branch.refinement).filter(|c| !c.survives()).map(|c| (c.speed, 0.0)).collect();
         // The marker lines run above the branch to leave room for the legend.
         let top = 1.4 * alive.iter().map(|p| p.1).fold(0.0f64, f64::max).max(1e-3);
         let unsettled: Vec<(f64, f64)> = branch
@@ -231,7 +234,11 @@ pub fn run(args: &Args) -> CliResult {
         }
         if let Some(b) = &vb {
             let of = if profiles { " (linearised parameters)" } else { "" };
-            series.push(Series { name: format!("linear V_B = {:.1} m/s{of}", b.speed), points: vec![(b.speed, 0.0), (b.speed, top)], markers: false });
+            series.push(Series {
+                name: format!("linear V_B = {:.1} m/s{of}", b.speed),
+                points: vec![(b.speed, 0.0), (b.speed, top)],
+                markers: false,
+            });
         }
         if let Some(v) = vnc {
             series.push(Series { name: format!("nonlinear critical speed {v:.1} m/s"), points: vec![(v, 0.0), (v, top)], markers: false });

@@ -41,11 +41,7 @@ pub fn run(a: &Args) -> CliResult {
     }
     let failed = report.failures();
     if failed > 0 {
-        eprintln!(
-            "error: {failed} of {} checks failed on {}",
-            report.checks.len(),
-            a.fmu.display()
-        );
+        eprintln!("error: {failed} of {} checks failed on {}", report.checks.len(), a.fmu.display());
         std::process::exit(1);
     }
     Ok(())

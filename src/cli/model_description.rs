@@ -1,7 +1,7 @@
 //! `railfmu model-description`: print or write the generated modelDescription.xml.
 
-use super::common::VehicleArgs;
 use super::CliResult;
+use super::common::VehicleArgs;
 use railfmu::{export, vehicle};
 use std::path::PathBuf;
 

@@ -59,16 +59,12 @@ where
         for (i, s) in chart.series.iter().enumerate() {
             let color = Palette99::pick(i).to_rgba();
             if s.markers {
-                let a = c
-                    .draw_series(s.points.iter().map(|p| Circle::new(*p, 2, color.filled())))
-                    .map_err(|e| e.to_string())?;
+                let a = c.draw_series(s.points.iter().map(|p| Circle::new(*p, 2, color.filled()))).map_err(|e| e.to_string())?;
                 if !s.name.is_empty() {
                     a.label(&s.name).legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
                 }
             } else {
-                let a = c
-                    .draw_series(LineSeries::new(s.points.iter().copied(), color.stroke_width(2)))
-                    .map_err(|e| e.to_string())?;
+                let a = c.draw_series(LineSeries::new(s.points.iter().copied(), color.stroke_width(2))).map_err(|e| e.to_string())?;
                 if !s.name.is_empty() {
                     a.label(&s.name).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
                 }

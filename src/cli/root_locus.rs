@@ -1,8 +1,8 @@
 //! `railfmu root-locus`: eigenvalues against speed, tracked by continuity.
 
-use super::common::{check_speed, VehicleArgs};
-use super::plot::{self, Chart, Series};
 use super::CliResult;
+use super::common::{VehicleArgs, check_speed};
+use super::plot::{self, Chart, Series};
 use railfmu::dynamics::stability;
 use std::path::PathBuf;
 
@@ -41,26 +41,26 @@ pub fn run(args: &Args) -> CliResult {
     let speeds: Vec<f64> = (0..args.steps).map(|k| v0 + (v1 - v0) * k as f64 / (args.steps - 1) as f64).collect();
     let branches = stability::root_locus(&model, &speeds);
     if args.json {
-        let b: Vec<serde_json::Value> = branches
-            .iter()
-            .map(|b| serde_json::json!(b.iter().map(|e| [e.re, e.im]).collect::<Vec<_>>()))
-            .collect();
+        let b: Vec<serde_json::Value> =
+            branches.iter().map(|b| serde_json::json!(b.iter().map(|e| [e.re, e.im]).collect::<Vec<_>>())).collect();
         println!("{}", serde_json::to_string(&serde_json::json!({"vehicle": desc.name, "speeds": speeds, "branches": b}))?);
     } else {
         println!("{}: {} branches over {} speeds from {v0} to {v1} m/s", desc.name, branches.len(), speeds.len());
     }
     if let Some(path) = &args.plot {
-        let keep: Vec<&Vec<_>> = branches
-            .iter()
-            .filter(|b| b.iter().all(|e| e.re.abs() <= args.max_real) && b.iter().any(|e| e.im >= 0.0))
-            .collect();
+        let keep: Vec<&Vec<_>> =
+            branches.iter().filter(|b| b.iter().all(|e| e.re.abs() <= args.max_real) && b.iter().any(|e| e.im >= 0.0)).collect();
         let plane = Chart {
             title: format!("{}: root locus {v0}–{v1} m/s", desc.name),
             x_label: "Re s (1/s)".into(),
             y_label: "Im s (rad/s)".into(),
             series: keep
                 .iter()
-                .map(|b| Series { name: String::new(), points: b.iter().filter(|e| e.im >= 0.0).map(|e| (e.re, e.im)).collect(), markers: false })
+                .map(|b| Series {
+                    name: String::new(),
+                    points: b.iter().filter(|e| e.im >= 0.0).map(|e| (e.re, e.im)).collect(),
+                    markers: false,
+                })
                 .collect(),
         };
         let freq = Chart {
@@ -69,7 +69,11 @@ pub fn run(args: &Args) -> CliResult {
             y_label: "Im s (rad/s)".into(),
             series: keep
                 .iter()
-                .map(|b| Series { name: String::new(), points: speeds.iter().zip(b.iter()).filter(|(_, e)| e.im >= 0.0).map(|(v, e)| (*v, e.im)).collect(), markers: false })
+                .map(|b| Series {
+                    name: String::new(),
+                    points: speeds.iter().zip(b.iter()).filter(|(_, e)| e.im >= 0.0).map(|(v, e)| (*v, e.im)).collect(),
+                    markers: false,
+                })
                 .collect(),
         };
         let real = Chart {
@@ -78,7 +82,11 @@ pub fn run(args: &Args) -> CliResult {
             y_label: "Re s (1/s)".into(),
             series: keep
                 .iter()
-                .map(|b| Series { name: String::new(), points: speeds.iter().zip(b.iter()).filter(|(_, e)| e.im >= 0.0).map(|(v, e)| (*v, e.re)).collect(), markers: false })
+                .map(|b| Series {
+                    name: String::new(),
+                    points: speeds.iter().zip(b.iter()).filter(|(_, e)| e.im >= 0.0).map(|(v, e)| (*v, e.re)).collect(),
+                    markers: false,
+                })
                 .collect(),
         };
         plot::write(path, &[plane, freq, real])?;

@@ -5,11 +5,11 @@
 //! has a column for every output, the lateral accelerations `….ay`
 //! (ÿ + V²κ − g·φ0) among them.
 
-use super::common::{check_speed, VehicleArgs};
-use super::plot::{self, Chart, Series};
 use super::CliResult;
+use super::common::{VehicleArgs, check_speed};
+use super::plot::{self, Chart, Series};
 use railfmu::simulation::{Causality, Simulation, StepOutcome};
-use railfmu::track::{balance_cant, Track, TransitionShape};
+use railfmu::track::{Track, TransitionShape, balance_cant};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -92,12 +92,8 @@ pub fn run(args: &Args) -> CliResult {
     }
     sim.setup_experiment(Some(args.tolerance), 0.0)?;
     sim.initialize()?;
-    let outputs: Vec<(String, u32)> = sim
-        .variables()
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .map(|v| (v.name.clone(), v.vr))
-        .collect();
+    let outputs: Vec<(String, u32)> =
+        sim.variables().iter().filter(|v| v.causality == Causality::Output).map(|v| (v.name.clone(), v.vr)).collect();
     let mut rows: Vec<Vec<f64>> = Vec::new();
     let record = |sim: &mut Simulation, rows: &mut Vec<Vec<f64>>| -> CliResult {
         let mut r = vec![sim.time(), sim.distance()];

@@ -1,9 +1,9 @@
 //! `railfmu stability-map`: stability over two parameters, in parallel.
 
-use super::common::{check_speed, VehicleArgs};
 use super::CliResult;
+use super::common::{VehicleArgs, check_speed};
 use plotters::prelude::*;
-use railfmu::dynamics::{stability, LinearModel};
+use railfmu::dynamics::{LinearModel, stability};
 use railfmu::vehicle::Assembly;
 use rayon::prelude::*;
 use std::path::PathBuf;
@@ -131,7 +131,13 @@ pub fn run(args: &Args) -> CliResult {
                 (0..ax.values.len())
                     .map(|i| {
                         let (c, vb) = at(i, j);
-                        if speed.is_some() { serde_json::json!(c.to_string()) } else if vb.is_finite() { serde_json::json!(vb) } else { serde_json::Value::Null }
+                        if speed.is_some() {
+                            serde_json::json!(c.to_string())
+                        } else if vb.is_finite() {
+                            serde_json::json!(vb)
+                        } else {
+                            serde_json::Value::Null
+                        }
                     })
                     .collect()
             })
@@ -141,14 +147,27 @@ pub fn run(args: &Args) -> CliResult {
             "quantity": if speed.is_some() { "class" } else { "vb" }, "grid": grid});
         println!("{}", serde_json::to_string(&out)?);
     } else {
-        println!("{} {}; rows {} (top = highest), columns {}", base.name,
-            match speed { Some(v) => format!("at V = {v} m/s: S stable, O oscillatory, D divergence"), None => format!("V_B in m/s up to {vmax} ('-' none)") },
-            ay.name, ax.name);
+        println!(
+            "{} {}; rows {} (top = highest), columns {}",
+            base.name,
+            match speed {
+                Some(v) => format!("at V = {v} m/s: S stable, O oscillatory, D divergence"),
+                None => format!("V_B in m/s up to {vmax} ('-' none)"),
+            },
+            ay.name,
+            ax.name
+        );
         for j in (0..ay.values.len()).rev() {
             let row: String = (0..ax.values.len())
                 .map(|i| {
                     let (c, vb) = at(i, j);
-                    if speed.is_some() { format!("{c}") } else if vb.is_finite() { format!("{vb:6.1} ") } else { "     - ".into() }
+                    if speed.is_some() {
+                        format!("{c}")
+                    } else if vb.is_finite() {
+                        format!("{vb:6.1} ")
+                    } else {
+                        "     - ".into()
+                    }
                 })
                 .collect();
             println!("{:>12.4e} | {row}", ay.values[j]);

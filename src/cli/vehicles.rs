@@ -17,9 +17,8 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: &Args) -> CliResult {
     if let Some(name) = &args.show {
-        let text = vehicle::builtin::get(name).ok_or_else(|| {
-            format!("no built-in vehicle '{name}'; the built-in vehicles are: {}", vehicle::builtin::names().join(", "))
-        })?;
+        let text = vehicle::builtin::get(name)
+            .ok_or_else(|| format!("no built-in vehicle '{name}'; the built-in vehicles are: {}", vehicle::builtin::names().join(", ")))?;
         print!("{text}");
         return Ok(());
     }
@@ -41,7 +40,12 @@ pub fn run(args: &Args) -> CliResult {
     } else {
         for r in &rows {
             let star = if r["default"].as_bool() == Some(true) { " (default)" } else { "" };
-            println!("{}{star}\n    {}\n    {}", r["name"].as_str().unwrap_or(""), r["description"].as_str().unwrap_or(""), r["reference"].as_str().unwrap_or(""));
+            println!(
+                "{}{star}\n    {}\n    {}",
+                r["name"].as_str().unwrap_or(""),
+                r["description"].as_str().unwrap_or(""),
+                r["reference"].as_str().unwrap_or("")
+            );
         }
     }
     Ok(())

@@ -158,9 +158,10 @@ pub fn flangeway_clearance(table: &ContactTable, threshold: f64) -> FlangewayCle
         for w in rows.windows(2) {
             let (d0, d1) = (delta(w[0]), delta(w[1]));
             if d0 < threshold && d1 >= threshold {
-                let jump = table.jumps.iter().find(|j| {
-                    j.side == side && (j.y - w[0].y) * (j.y - w[1].y) <= 0.0 && j.delta_below.max(j.delta_above) >= threshold
-                });
+                let jump = table
+                    .jumps
+                    .iter()
+                    .find(|j| j.side == side && (j.y - w[0].y) * (j.y - w[1].y) <= 0.0 && j.delta_below.max(j.delta_above) >= threshold);
                 if let Some(j) = jump {
                     return Some(j.y.abs());
                 }

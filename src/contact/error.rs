@@ -108,7 +108,9 @@ pub enum KalkerError {
 #[derive(Debug, thiserror::Error, Clone, PartialEq)]
 pub enum HertzError {
     /// A relative principal curvature is not positive: the contact is not Hertzian.
-    #[error("relative principal curvatures must be positive (got {longitudinal} and {lateral} 1/m): conformal or concave contact is not Hertzian")]
+    #[error(
+        "relative principal curvatures must be positive (got {longitudinal} and {lateral} 1/m): conformal or concave contact is not Hertzian"
+    )]
     NonConvex {
         /// Sum of the curvatures in the rolling direction, 1/m.
         longitudinal: f64,

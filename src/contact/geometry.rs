@@ -298,24 +298,21 @@ fn contact(side: &SideGeometry, p: Pose, name: &'static str, y: f64, sign: f64) 
         (w, u, delta_w, delta_w + phi_side)
     };
     let (w, u, delta_w, delta) = describe(&m);
-    let secondary = v[1..]
-        .iter()
-        .find(|o| (o.t - m.t).abs() > SECONDARY_SEPARATION && o.g - m.g < SECONDARY_MAX_GAP)
-        .map(|o| {
-            let (w2, u2, dw2, d2) = describe(o);
-            SecondaryContact {
-                track_y: sign * o.t,
-                wheel_y: o.s,
-                rail_y: u2,
-                gap: o.g - m.g,
-                rolling_radius: side.radius + w2.z,
-                contact_angle: d2,
-                wheel_contact_angle: dw2,
-                wheel_curvature: side.wheel.convex_curvature(o.s),
-                rail_curvature: side.rail.convex_curvature(u2),
-                axle_y: side.wheel_offset + o.s,
-            }
-        });
+    let secondary = v[1..].iter().find(|o| (o.t - m.t).abs() > SECONDARY_SEPARATION && o.g - m.g < SECONDARY_MAX_GAP).map(|o| {
+        let (w2, u2, dw2, d2) = describe(o);
+        SecondaryContact {
+            track_y: sign * o.t,
+            wheel_y: o.s,
+            rail_y: u2,
+            gap: o.g - m.g,
+            rolling_radius: side.radius + w2.z,
+            contact_angle: d2,
+            wheel_contact_angle: dw2,
+            wheel_curvature: side.wheel.convex_curvature(o.s),
+            rail_curvature: side.rail.convex_curvature(u2),
+            axle_y: side.wheel_offset + o.s,
+        }
+    });
     let c = WheelContact {
         track_y: sign * m.t,
         wheel_y: m.s,

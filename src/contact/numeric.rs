@@ -47,7 +47,11 @@ pub fn minimize<F: FnMut(f64) -> f64>(mut f: F, a: f64, b: f64, tol: f64) -> (f6
         let u = u.clamp(a, b);
         let fu = f(u);
         if fu <= fx {
-            if u >= x { a = x } else { b = x }
+            if u >= x {
+                a = x
+            } else {
+                b = x
+            }
             v = w;
             fv = fw;
             w = x;
@@ -55,7 +59,11 @@ pub fn minimize<F: FnMut(f64) -> f64>(mut f: F, a: f64, b: f64, tol: f64) -> (f6
             x = u;
             fx = fu;
         } else {
-            if u < x { a = u } else { b = u }
+            if u < x {
+                a = u
+            } else {
+                b = u
+            }
             if fu <= fw || w == x {
                 v = w;
                 fv = fw;

@@ -146,9 +146,7 @@ impl Profile {
     /// profile reaches less than 8 mm below its top on either side.
     pub fn estimate_cant(&self) -> Option<f64> {
         let (ztop, ytop, _, _) = self.z_extremes();
-        let side_depth = |dir: f64| {
-            self.points.iter().filter(|p| (p[0] - ytop) * dir > 0.0).map(|p| p[1] - ztop).fold(0.0_f64, f64::max)
-        };
+        let side_depth = |dir: f64| self.points.iter().filter(|p| (p[0] - ytop) * dir > 0.0).map(|p| p[1] - ztop).fold(0.0_f64, f64::max);
         let depth = side_depth(-1.0).min(side_depth(1.0));
         if !(depth >= 0.008) {
             return None;
@@ -233,7 +231,13 @@ pub(crate) fn monotonic_run(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
     }
     let dir = |i: usize| {
         let d = pts[i][0] - pts[i - 1][0];
-        if d.abs() < 1e-7 { 0 } else if d > 0.0 { 1 } else { -1 }
+        if d.abs() < 1e-7 {
+            0
+        } else if d > 0.0 {
+            1
+        } else {
+            -1
+        }
     };
     let mut best = (0usize, pts.len().min(1)); // [start, end)
     let mut start = 0;
@@ -285,11 +289,7 @@ impl ProfileCurve {
     /// smoothing spline.
     pub fn new(profile: &Profile, options: &CurveOptions) -> Result<Self, ProfileError> {
         if !(options.smoothing >= 0.0 && options.smoothing.is_finite()) {
-            return Err(ProfileError::InvalidParameter {
-                name: "smoothing",
-                value: options.smoothing,
-                allowed: "λ ≥ 0 (m³)",
-            });
+            return Err(ProfileError::InvalidParameter { name: "smoothing", value: options.smoothing, allowed: "λ ≥ 0 (m³)" });
         }
         let run = monotonic_run(&profile.points);
         let max_slope = options.max_slope_angle.clamp(0.1, 1.56).tan();

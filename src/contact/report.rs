@@ -60,7 +60,9 @@ impl GeometryReport {
         let linear = conicity::linear_parameters(&table, 5e-4_f64.min(ymax))?;
         let klingel_conicity = amps
             .iter()
-            .filter_map(|&a| conicity::klingel_conicity(&table, a, linear.r0, linear.l).ok().map(|v| ConicityPoint { amplitude: a, value: v }))
+            .filter_map(|&a| {
+                conicity::klingel_conicity(&table, a, linear.r0, linear.l).ok().map(|v| ConicityPoint { amplitude: a, value: v })
+            })
             .collect();
         let flangeway_clearance = conicity::flangeway_clearance(&table, flange_angle);
         let report = Self {

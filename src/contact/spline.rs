@@ -50,9 +50,7 @@ impl CubicSpline {
         let m = n - 2; // interior knots: unknown second derivatives γ_1..γ_{n−2}
         // Q is n×m with column j (interior knot j+1) holding
         // 1/h_j, −1/h_j − 1/h_{j+1}, 1/h_{j+1} in rows j, j+1, j+2.
-        let q = |j: usize| -> [f64; 3] {
-            [1.0 / h[j], -1.0 / h[j] - 1.0 / h[j + 1], 1.0 / h[j + 1]]
-        };
+        let q = |j: usize| -> [f64; 3] { [1.0 / h[j], -1.0 / h[j] - 1.0 / h[j + 1], 1.0 / h[j + 1]] };
         // Band of A = R + λ QᵀQ: diag, first and second off-diagonals.
         let mut d0 = vec![0.0; m];
         let mut d1 = vec![0.0; m];
@@ -224,8 +222,7 @@ mod tests {
         let s = CubicSpline::smoothing(&y, &z, 1e9).unwrap();
         let n = y.len() as f64;
         let (my, mz) = (y.iter().sum::<f64>() / n, z.iter().sum::<f64>() / n);
-        let slope = y.iter().zip(&z).map(|(a, b)| (a - my) * (b - mz)).sum::<f64>()
-            / y.iter().map(|a| (a - my).powi(2)).sum::<f64>();
+        let slope = y.iter().zip(&z).map(|(a, b)| (a - my) * (b - mz)).sum::<f64>() / y.iter().map(|a| (a - my).powi(2)).sum::<f64>();
         for x in [2.0, 14.5, 27.0] {
             let p = s.eval(x);
             assert!((p.dz - slope).abs() < 1e-4, "{} vs {slope}", p.dz);

@@ -237,7 +237,13 @@ impl ContactTable {
         let in_range = x >= 0.0 && x <= (n - 1) as f64;
         let xc = if x.is_finite() { x.clamp(0.0, (n - 1) as f64) } else { 0.5 * (n - 1) as f64 };
         let i = (xc.floor() as usize).min(n - 2);
-        let w = if in_range { xc - i as f64 } else if x > 0.0 { 1.0 } else { 0.0 };
+        let w = if in_range {
+            xc - i as f64
+        } else if x > 0.0 {
+            1.0
+        } else {
+            0.0
+        };
         let (a, b) = (&self.rows[i], &self.rows[i + 1]);
         let row = lerp_row(a, b, w, y);
         let h = self.step;
@@ -261,7 +267,10 @@ impl ContactTable {
                 let p = ContactPoint { gap: 0.0, r: rr, delta: d, axle_y: ay, wheel_y: 0.0, hertz: h };
                 PointPair { tread: p, flange: ContactPoint { gap: SECONDARY_MAX_GAP, ..p } }
             };
-            return [one(r.r_left, r.delta_left, r.axle_y_left, r.hertz_left), one(r.r_right, r.delta_right, r.axle_y_right, r.hertz_right)];
+            return [
+                one(r.r_left, r.delta_left, r.axle_y_left, r.hertz_left),
+                one(r.r_right, r.delta_right, r.axle_y_right, r.hertz_right),
+            ];
         }
         let x = (y - self.y0) / self.step;
         let xc = if x.is_finite() { x.clamp(0.0, (n - 1) as f64) } else { 0.5 * (n - 1) as f64 };

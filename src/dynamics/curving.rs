@@ -6,7 +6,7 @@
 //! pure-rolling (Redtenbacher) position of a free wheelset is
 //! `y = −r0·l·κ/λ` (outwards, THEORY §5).
 
-use super::linear::{LinearModel, GRAVITY};
+use super::linear::{GRAVITY, LinearModel};
 use crate::vehicle::Assembly;
 
 /// Steady state of one wheelset.
@@ -71,13 +71,7 @@ pub fn steady_curving(asm: &Assembly, model: &LinearModel, curvature: f64, cant:
             fy[j] = -w.f22 * xi_y - w.f23 * spin;
         }
         scale = scale.max(w.f11 * w.l * curvature.abs());
-        wheelsets.push(WheelsetCurving {
-            y,
-            psi,
-            rolling_line: -w.r0 * w.l * curvature / w.lambda,
-            fx,
-            fy,
-        });
+        wheelsets.push(WheelsetCurving { y, psi, rolling_line: -w.r0 * w.l * curvature / w.lambda, fx, fy });
     }
     let element_forces = asm
         .elements
@@ -87,9 +81,7 @@ pub fn steady_curving(asm: &Assembly, model: &LinearModel, curvature: f64, cant:
             (e.name.clone(), e.stiffness * ext)
         })
         .collect();
-    let perfect_steering = wheelsets.iter().all(|w| {
-        w.fx.iter().chain(&w.fy).all(|f| f.abs() <= 1e-9 * scale.max(1.0))
-    });
+    let perfect_steering = wheelsets.iter().all(|w| w.fx.iter().chain(&w.fy).all(|f| f.abs() <= 1e-9 * scale.max(1.0)));
     Some(Curving {
         curvature,
         cant,

@@ -290,13 +290,9 @@ pub fn settle(
     for k in 0..steps {
         let t0 = k as f64 * h;
         t = t0 + h;
-        solver
-            .integrate(&mut rhs, t0, t, x, tol)
-            .map_err(|source| HuntingError::Integration { speed, source })?;
+        solver.integrate(&mut rhs, t0, t, x, tol).map_err(|source| HuntingError::Integration { speed, source })?;
         if k % 50 == 49 {
-            model
-                .validity(x, &inp)
-                .map_err(|reason| HuntingError::Invalid { speed, time: t, reason })?;
+            model.validity(x, &inp).map_err(|reason| HuntingError::Invalid { speed, time: t, reason })?;
         }
         let y = x[observed];
         if let Some((a, duration)) = tracker.sample(t0, h, y) {
@@ -309,7 +305,8 @@ pub fn settle(
             if t >= settle.min_time
                 && let Some(m) = (1..=settle.max_multiplicity.max(1)).find(|&m| {
                     periods.len() >= n + m
-                        && (periods.len() - n..periods.len()).all(|i| (periods[i].0 - periods[i - m].0).abs() <= settle.rel_change * periods[i].0)
+                        && (periods.len() - n..periods.len())
+                            .all(|i| (periods[i].0 - periods[i - m].0).abs() <= settle.rel_change * periods[i].0)
                 })
             {
                 outcome = Outcome::Settled;
@@ -526,13 +523,13 @@ pub fn ramp(
     for k in 0..steps {
         let t0 = k as f64 * h;
         let t = t0 + h;
-        solver
-            .integrate(&mut rhs, t0, t, x, tol)
-            .map_err(|source| HuntingError::Integration { speed: speed(t), source })?;
+        solver.integrate(&mut rhs, t0, t, x, tol).map_err(|source| HuntingError::Integration { speed: speed(t), source })?;
         if k % 50 == 49 {
-            model
-                .validity(x, &Inputs { speed: speed(t), mu, wheelsets: &ws, actuators: &[] })
-                .map_err(|reason| HuntingError::Invalid { speed: speed(t), time: t, reason })?;
+            model.validity(x, &Inputs { speed: speed(t), mu, wheelsets: &ws, actuators: &[] }).map_err(|reason| HuntingError::Invalid {
+                speed: speed(t),
+                time: t,
+                reason,
+            })?;
         }
         if let Some((amplitude, _)) = tracker.sample(t0, h, x[observed]) {
             let p = RampPeriod { time: t, speed: speed(t), amplitude };

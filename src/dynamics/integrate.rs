@@ -60,15 +60,7 @@ const A: [[f64; 6]; 7] = [
     [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
 ];
 /// Difference between the 5th- and 4th-order weights.
-const E: [f64; 7] = [
-    71.0 / 57600.0,
-    0.0,
-    -71.0 / 16695.0,
-    71.0 / 1920.0,
-    -17253.0 / 339200.0,
-    22.0 / 525.0,
-    -1.0 / 40.0,
-];
+const E: [f64; 7] = [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0];
 
 /// Maximum number of steps in one call of [`Dopri5::integrate`].
 pub const MAX_STEPS: usize = 1_000_000;
@@ -88,13 +80,7 @@ pub struct Dopri5 {
 impl Dopri5 {
     /// An integrator for `n` states.
     pub fn new(n: usize) -> Dopri5 {
-        Dopri5 {
-            k: std::array::from_fn(|_| vec![0.0; n]),
-            tmp: vec![0.0; n],
-            h: 0.0,
-            fsal_valid: false,
-            steps: 0,
-        }
+        Dopri5 { k: std::array::from_fn(|_| vec![0.0; n]), tmp: vec![0.0; n], h: 0.0, fsal_valid: false, steps: 0 }
     }
 
     /// The step size the next call starts with (0: choose one).

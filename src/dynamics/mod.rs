@@ -5,8 +5,8 @@ pub mod eigen;
 pub mod hunting;
 pub mod integrate;
 pub mod linear;
-pub mod nonlinear;
 pub mod lowspeed;
+pub mod nonlinear;
 pub mod stability;
 pub mod stiff;
 

@@ -175,10 +175,7 @@ pub fn critical_speeds(model: &LinearModel, vmax: f64) -> Vec<Bifurcation> {
         }
         let speed = 0.5 * (lo + hi);
         let all = modes(model, speed, true);
-        let mode = all
-            .into_iter()
-            .min_by(|a, b| a.value.re.abs().total_cmp(&b.value.re.abs()))
-            .expect("a vehicle has modes");
+        let mode = all.into_iter().min_by(|a, b| a.value.re.abs().total_cmp(&b.value.re.abs())).expect("a vehicle has modes");
         let kind = if mode.value.im.abs() > 1e-6 * mode.value.norm().max(1e-9) {
             BifurcationKind::Oscillatory
         } else {
@@ -201,10 +198,8 @@ pub fn root_locus(model: &LinearModel, speeds: &[f64]) -> Vec<Vec<Complex<f64>>>
             continue;
         }
         // Predict each branch linearly and assign greedily by distance.
-        let predicted: Vec<Complex<f64>> = branches
-            .iter()
-            .map(|b| if b.len() >= 2 { b[b.len() - 1] * 2.0 - b[b.len() - 2] } else { b[b.len() - 1] })
-            .collect();
+        let predicted: Vec<Complex<f64>> =
+            branches.iter().map(|b| if b.len() >= 2 { b[b.len() - 1] * 2.0 - b[b.len() - 2] } else { b[b.len() - 1] }).collect();
         let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(ev.len() * ev.len());
         for (j, p) in predicted.iter().enumerate() {
             for (i, e) in ev.iter().enumerate() {
@@ -274,9 +269,24 @@ mod tests {
         let m = three_axle(&[("h1", 3.0)]);
         let ev = crate::dynamics::eigen::eigenvalues(&m, 168.4);
         let book: [(f64, f64); 18] = [
-            (-41.04, 269.1), (-41.04, -269.1), (-38.29, 159.7), (-38.29, -159.7), (-176.7, 0.0), (-147.8, 0.0),
-            (-36.03, 83.43), (-36.03, -83.43), (-79.52, 0.0), (0.0, 47.50), (0.0, -47.50), (-46.98, 0.0),
-            (-2.44, 9.32), (-2.44, -9.32), (-4.30, 3.68), (-4.30, -3.68), (-4.64, 0.0), (-2.42, 0.0),
+            (-41.04, 269.1),
+            (-41.04, -269.1),
+            (-38.29, 159.7),
+            (-38.29, -159.7),
+            (-176.7, 0.0),
+            (-147.8, 0.0),
+            (-36.03, 83.43),
+            (-36.03, -83.43),
+            (-79.52, 0.0),
+            (0.0, 47.50),
+            (0.0, -47.50),
+            (-46.98, 0.0),
+            (-2.44, 9.32),
+            (-2.44, -9.32),
+            (-4.30, 3.68),
+            (-4.30, -3.68),
+            (-4.64, 0.0),
+            (-2.42, 0.0),
         ];
         let mut used = vec![false; ev.len()];
         for (re, im) in book {

@@ -207,32 +207,11 @@ impl TrackSheet {
             let resolved = sec.to_section(i + 1, spec.rail_centres).ok();
             let (kind, length, radius, cant, shape) = match (sec, resolved) {
                 (SectionSpec::Tangent { length }, _) => ("tangent", *length, None, None, None),
-                (
-                    SectionSpec::Transition {
-                        length,
-                        shape,
-                        cant_shape,
-                    },
-                    _,
-                ) => {
+                (SectionSpec::Transition { length, shape, cant_shape }, _) => {
                     let cant_shape = serde_plain(cant_shape);
-                    (
-                        "transition",
-                        *length,
-                        None,
-                        None,
-                        Some(format!("curvature {}, cant {cant_shape}", shape.name())),
-                    )
+                    ("transition", *length, None, None, Some(format!("curvature {}, cant {cant_shape}", shape.name())))
                 }
-                (
-                    SectionSpec::Curve {
-                        length,
-                        radius,
-                        cant,
-                        ..
-                    },
-                    r,
-                ) => {
+                (SectionSpec::Curve { length, radius, cant, .. }, r) => {
                     let c = match r {
                         Some(Section::Curve { cant, .. }) => Some(cant),
                         _ => *cant,
@@ -240,15 +219,7 @@ impl TrackSheet {
                     ("curve", *length, Some(*radius), c, None)
                 }
             };
-            sections.push(TrackSectionRow {
-                number: i + 1,
-                kind: kind.into(),
-                start,
-                length,
-                radius,
-                cant,
-                shape,
-            });
+            sections.push(TrackSectionRow { number: i + 1, kind: kind.into(), start, length, radius, cant, shape });
             start += length;
         }
         let curve_radii = sections.iter().filter_map(|r| r.radius).collect();
@@ -279,32 +250,14 @@ impl TrackSheet {
                     t.push_str(&format!(", scaled by {}", num(scale)));
                 }
                 if let Some(st) = i.start {
-                    t.push_str(&format!(
-                        ", perfect before s = {} m, fading in over {} m",
-                        num(st),
-                        num(i.fade_in.unwrap_or(0.0))
-                    ));
+                    t.push_str(&format!(", perfect before s = {} m, fading in over {} m", num(st), num(i.fade_in.unwrap_or(0.0))));
                 }
-                let kind = if i.spectrum.is_some() {
-                    "spectrum"
-                } else {
-                    "measured"
-                };
+                let kind = if i.spectrum.is_some() { "spectrum" } else { "measured" };
                 (kind.to_string(), t)
             }
         };
-        let spectrum = spec
-            .irregularity
-            .as_ref()
-            .and_then(|i| Some((i.spectrum?.as_str().to_string(), i.seed.unwrap_or(1))));
-        TrackSheet {
-            sections,
-            curve_radii,
-            irregularity,
-            irregularity_text,
-            alignment_file,
-            spectrum,
-        }
+        let spectrum = spec.irregularity.as_ref().and_then(|i| Some((i.spectrum?.as_str().to_string(), i.seed.unwrap_or(1))));
+        TrackSheet { sections, curve_radii, irregularity, irregularity_text, alignment_file, spectrum }
     }
 
     /// One line: the sections, the curve radii and the kind of irregularity.
@@ -314,27 +267,15 @@ impl TrackSheet {
             0 => "straight".to_string(),
             _ => {
                 let end = self.sections.last().map_or(0.0, |r| r.start + r.length);
-                format!(
-                    "{n} section{} over {} m",
-                    if n == 1 { "" } else { "s" },
-                    num(end)
-                )
+                format!("{n} section{} over {} m", if n == 1 { "" } else { "s" }, num(end))
             }
         };
         let curves = match self.curve_radii.len() {
             0 => "no curve".to_string(),
             _ => format!(
                 "curve radi{} {} m",
-                if self.curve_radii.len() == 1 {
-                    "us"
-                } else {
-                    "i"
-                },
-                self.curve_radii
-                    .iter()
-                    .map(|r| num(*r))
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                if self.curve_radii.len() == 1 { "us" } else { "i" },
+                self.curve_radii.iter().map(|r| num(*r)).collect::<Vec<_>>().join(", ")
             ),
         };
         let irregularity = match (&self.alignment_file, &self.spectrum) {
@@ -367,15 +308,7 @@ impl TrackSheet {
     }
 
     /// Header of [`Self::section_rows`].
-    pub const HEADER: [&'static str; 7] = [
-        "section",
-        "kind",
-        "from s (m)",
-        "length (m)",
-        "radius (m)",
-        "cant (rad)",
-        "shape",
-    ];
+    pub const HEADER: [&'static str; 7] = ["section", "kind", "from s (m)", "length (m)", "radius (m)", "cant (rad)", "shape"];
 
     /// How the embedded track and the `track.*` inputs combine, in words.
     pub fn coupling_text(&self) -> String {
@@ -391,10 +324,7 @@ impl TrackSheet {
 
 /// A unit enum's name as serde writes it (`"linear"` → `linear`).
 fn serde_plain<T: Serialize>(v: &T) -> String {
-    toml::Value::try_from(v)
-        .ok()
-        .and_then(|t| t.as_str().map(str::to_string))
-        .unwrap_or_default()
+    toml::Value::try_from(v).ok().and_then(|t| t.as_str().map(str::to_string)).unwrap_or_default()
 }
 
 /// Number of variables by causality.
@@ -414,12 +344,7 @@ impl Counts {
     /// Counts the causalities of `rows`.
     pub fn of(rows: &[VariableRow]) -> Counts {
         let n = |c: &str| rows.iter().filter(|r| r.causality == c).count();
-        Counts {
-            parameters: n("parameter"),
-            inputs: n("input"),
-            outputs: n("output"),
-            total: rows.len(),
-        }
+        Counts { parameters: n("parameter"), inputs: n("input"), outputs: n("output"), total: rows.len() }
     }
 }
 
@@ -472,11 +397,7 @@ impl Datasheet {
             .iter()
             .map(|w| {
                 vec![
-                    format!(
-                        "wheelset[{}]{}",
-                        w.number,
-                        if w.independent_wheels { irw } else { "" }
-                    ),
+                    format!("wheelset[{}]{}", w.number, if w.independent_wheels { irw } else { "" }),
                     w.name.clone(),
                     num(w.x),
                     num(w.mass),
@@ -490,10 +411,7 @@ impl Datasheet {
 
     /// … bodies …
     pub fn body_rows(&self) -> Vec<Vec<String>> {
-        self.bodies
-            .iter()
-            .map(|b| vec![b.name.clone(), num(b.x), num(b.mass), b.freedoms.join(", ")])
-            .collect()
+        self.bodies.iter().map(|b| vec![b.name.clone(), num(b.x), num(b.mass), b.freedoms.join(", ")]).collect()
     }
 
     /// … and suspension elements (`series` words a series damper's spring).
@@ -505,30 +423,15 @@ impl Datasheet {
                     Some(ks) => format!("{} ({series} {})", num(e.stiffness), num(ks)),
                     None => num(e.stiffness),
                 };
-                vec![
-                    e.name.clone(),
-                    e.kind.clone(),
-                    e.connects.clone(),
-                    k,
-                    num(e.damping),
-                    e.row.clone(),
-                ]
+                vec![e.name.clone(), e.kind.clone(), e.connects.clone(), k, num(e.damping), e.row.clone()]
             })
             .collect()
     }
 
     /// The sheet of `desc` with its variable table `vars` and `guid`.
-    pub fn new(
-        desc: &Description,
-        vars: &[Variable],
-        guid: &str,
-    ) -> Result<Datasheet, VehicleError> {
+    pub fn new(desc: &Description, vars: &[Variable], guid: &str) -> Result<Datasheet, VehicleError> {
         let asm = Assembly::new(desc)?;
-        let variables: Vec<VariableRow> = vars
-            .iter()
-            .enumerate()
-            .map(|(i, v)| VariableRow::of(i + 1, v))
-            .collect();
+        let variables: Vec<VariableRow> = vars.iter().enumerate().map(|(i, v)| VariableRow::of(i + 1, v)).collect();
         let nonlinear = is_nonlinear(desc);
         Ok(Datasheet {
             model_name: desc.name.clone(),
@@ -558,20 +461,13 @@ impl Datasheet {
 
     /// The rows of one causality.
     pub fn rows(&self, causality: &str) -> impl Iterator<Item = &VariableRow> {
-        self.variables
-            .iter()
-            .filter(move |r| r.causality == causality)
+        self.variables.iter().filter(move |r| r.causality == causality)
     }
 
     /// The sheet as plain text for a terminal: summary, interface, then
     /// [`details_text`](Self::details_text).
     pub fn text(&self) -> String {
-        format!(
-            "{}\n{}{}",
-            self.summary_text(),
-            interface_text(&self.variables),
-            self.details_text()
-        )
+        format!("{}\n{}{}", self.summary_text(), interface_text(&self.variables), self.details_text())
     }
 
     /// Model name, GUID, versions and the number of variables by causality.
@@ -585,44 +481,16 @@ impl Datasheet {
         if !self.description.is_empty() {
             line(&mut s, &format!("             {}", self.description));
         }
-        line(
-            &mut s,
-            &format!(
-                "reference    {}",
-                if self.reference.is_empty() {
-                    "not given"
-                } else {
-                    &self.reference
-                }
-            ),
-        );
+        line(&mut s, &format!("reference    {}", if self.reference.is_empty() { "not given" } else { &self.reference }));
         line(&mut s, &format!("GUID         {}", self.guid));
         line(&mut s, &format!("railfmu      {}", self.railfmu_version));
-        line(
-            &mut s,
-            &format!(
-                "FMI          {} co-simulation, model identifier {}",
-                self.fmi_version, self.model_identifier
-            ),
-        );
-        line(
-            &mut s,
-            &format!(
-                "equations    {} model, running {}",
-                self.model, self.direction
-            ),
-        );
+        line(&mut s, &format!("FMI          {} co-simulation, model identifier {}", self.fmi_version, self.model_identifier));
+        line(&mut s, &format!("equations    {} model, running {}", self.model, self.direction));
         if let Some(t) = &self.track {
             line(&mut s, &format!("track        {}", t.summary()));
         }
         let c = self.counts;
-        line(
-            &mut s,
-            &format!(
-                "variables    {} ({} parameters, {} inputs, {} outputs)",
-                c.total, c.parameters, c.inputs, c.outputs
-            ),
-        );
+        line(&mut s, &format!("variables    {} ({} parameters, {} inputs, {} outputs)", c.total, c.parameters, c.inputs, c.outputs));
         s
     }
 
@@ -638,30 +506,13 @@ impl Datasheet {
             line(&mut s, &format!("  - {p}"));
         }
         s.push_str("\nTopology\n");
-        s.push_str(&table_text(
-            &[
-                "wheelset",
-                "name",
-                "x (m)",
-                "mass (kg)",
-                "r0 (m)",
-                "lambda",
-                "W (N)",
-            ],
-            self.wheelset_rows(" (IRW)"),
-        ));
+        s.push_str(&table_text(&["wheelset", "name", "x (m)", "mass (kg)", "r0 (m)", "lambda", "W (N)"], self.wheelset_rows(" (IRW)")));
         if !self.bodies.is_empty() {
             s.push('\n');
-            s.push_str(&table_text(
-                &["body", "x (m)", "mass (kg)", "freedoms"],
-                self.body_rows(),
-            ));
+            s.push_str(&table_text(&["body", "x (m)", "mass (kg)", "freedoms"], self.body_rows()));
         }
         s.push('\n');
-        s.push_str(&table_text(
-            &["element", "kind", "connects", "stiffness", "damping", "row"],
-            self.element_rows("series"),
-        ));
+        s.push_str(&table_text(&["element", "kind", "connects", "stiffness", "damping", "row"], self.element_rows("series")));
         if let Some(t) = &self.track {
             s.push_str("\nEmbedded track (the track.* inputs add to it)\n");
             s.push_str(&table_text(&TrackSheet::HEADER, t.section_rows()));
@@ -677,15 +528,7 @@ impl Datasheet {
         }
         s.push_str("\nParameters\n");
         s.push_str(&table_text(
-            &[
-                "#",
-                "name",
-                "type",
-                "variability",
-                "unit",
-                "start",
-                "description",
-            ],
+            &["#", "name", "type", "variability", "unit", "start", "description"],
             self.rows("parameter")
                 .map(|r| {
                     vec![
@@ -715,14 +558,7 @@ pub fn interface_text(rows: &[VariableRow]) -> String {
             rows.iter()
                 .filter(|r| r.causality == c)
                 .map(|r| {
-                    vec![
-                        r.index.to_string(),
-                        r.name.clone(),
-                        r.var_type.clone(),
-                        r.unit.clone(),
-                        r.start_text(),
-                        r.description.clone(),
-                    ]
+                    vec![r.index.to_string(), r.name.clone(), r.var_type.clone(), r.unit.clone(), r.start_text(), r.description.clone()]
                 })
                 .collect(),
         ));
@@ -834,19 +670,10 @@ fn elements(desc: &Description, asm: &Assembly) -> Vec<ElementRow> {
                     }
                     owners.join(" – ")
                 }
-                (_, Some(s)) => format!(
-                    "{} – {}",
-                    s.a.as_deref().unwrap_or("track"),
-                    s.b.as_deref().unwrap_or("track")
-                ),
+                (_, Some(s)) => format!("{} – {}", s.a.as_deref().unwrap_or("track"), s.b.as_deref().unwrap_or("track")),
             };
-            let row: Vec<String> = e
-                .row
-                .iter()
-                .zip(&asm.coords)
-                .filter(|(c, _)| **c != 0.0)
-                .map(|(c, q)| format!("{c:+}·{}", q.name))
-                .collect();
+            let row: Vec<String> =
+                e.row.iter().zip(&asm.coords).filter(|(c, _)| **c != 0.0).map(|(c, q)| format!("{c:+}·{}", q.name)).collect();
             let mut row = row.join(" ");
             if e.curvature != 0.0 {
                 row.push_str(&format!(" {:+}·κ", e.curvature));
@@ -874,11 +701,7 @@ fn elements(desc: &Description, asm: &Assembly) -> Vec<ElementRow> {
                             extra.push(format!("damper table ({} points)", t.x.len()));
                         }
                     }
-                    if extra.is_empty() {
-                        base.to_string()
-                    } else {
-                        format!("{base}; {}", extra.join(", "))
-                    }
+                    if extra.is_empty() { base.to_string() } else { format!("{base}; {}", extra.join(", ")) }
                 },
                 connects,
                 row,
@@ -932,10 +755,7 @@ fn assumptions(desc: &Description, asm: &Assembly) -> Vec<String> {
                     c.back_to_back,
                     c.inclination
                         .map(|i| format!("{i} rad"))
-                        .unwrap_or_else(|| {
-                            "automatic: an inclined rail file as it is, an upright one at 1:40"
-                                .into()
-                        })
+                        .unwrap_or_else(|| { "automatic: an inclined rail file as it is, an upright one at 1:40".into() })
                 ),
                 _ => format!(
                     "the wheelsets' linearised (coned) geometry r = r0 ± λ·y, δ = δ0 ± ε·y/l with small-angle trigonometry, \
@@ -979,11 +799,7 @@ fn assumptions(desc: &Description, asm: &Assembly) -> Vec<String> {
                 "Normal forces: {loads}; {normal} (rigid contact, the vertical components of the creep forces neglected). \
                  Suspension, inertia and body equations are those of the linear model, so body angles are small (sin ψ ≈ ψ)."
             ));
-            let lift = if c.load_height.is_some() {
-                ", a wheel lift"
-            } else {
-                ""
-            };
+            let lift = if c.load_height.is_some() { ", a wheel lift" } else { "" };
             a.push(format!(
                 "Speed: forward running, V > 0 m/s; in the creepages V below 0.1 m/s is taken as 0.1 m/s. A lateral \
                  displacement beyond the contact table{lift} or a non-finite state ends the run with fmi2Discard and \
@@ -1001,7 +817,9 @@ fn assumptions(desc: &Description, asm: &Assembly) -> Vec<String> {
     );
     let integration = match (contact.is_some(), desc.solver.method) {
         (false, _) | (true, SolverMethod::DormandPrince) => "adaptive Dormand–Prince 5(4)".to_string(),
-        (true, SolverMethod::Rosenbrock) => "the linearly implicit Rosenbrock 2(3) method (L-stable, for the stiff low-speed regime)".to_string(),
+        (true, SolverMethod::Rosenbrock) => {
+            "the linearly implicit Rosenbrock 2(3) method (L-stable, for the stiff low-speed regime)".to_string()
+        }
         (true, SolverMethod::Auto) => format!(
             "adaptive Dormand–Prince 5(4), and below V = {} m/s, where the creep damping f/V makes the equations stiff, the \
              linearly implicit Rosenbrock 2(3) method",
@@ -1023,8 +841,7 @@ fn not_modelled(desc: &Description) -> Vec<String> {
     let contact = desc.contact.as_ref().filter(|_| is_nonlinear(desc));
     let mut v: Vec<String> = if let Some(c) = contact {
         let mut v = vec![match c.load_height {
-            None => "weight transfer and wheel lift (no load_height given: each wheel carries W/2)"
-                .to_string(),
+            None => "weight transfer and wheel lift (no load_height given: each wheel carries W/2)".to_string(),
             Some(h) => format!(
                 "body roll in the weight transfer (the carried mass is taken as rigid in roll, its centre of mass at \
                  load_height = {} m)",
@@ -1032,7 +849,9 @@ fn not_modelled(desc: &Description) -> Vec<String> {
             ),
         }];
         if c.wheel.is_some() {
-            v.push("the elasticity of the contact beyond sharing the load (the rigid contact table gives roll, height and the gaps)".into());
+            v.push(
+                "the elasticity of the contact beyond sharing the load (the rigid contact table gives roll, height and the gaps)".into(),
+            );
             v.push("more than two contact points per wheel".into());
         } else {
             v.push("two-point contact (the linearised geometry has one contact point per wheel; the flange is a spring)".into());
@@ -1063,32 +882,14 @@ fn coupling(desc: &Description, vars: &[Variable]) -> Vec<String> {
          (canInterpolateInputs = false): set them before fmi2DoStep."
             .to_string(),
     ];
-    let inputs: Vec<&str> = vars
-        .iter()
-        .filter(|v| v.causality == Causality::Input)
-        .map(|v| v.name.as_str())
-        .collect();
-    c.push(format!(
-        "Inputs ({}): {}; units and sign conventions in the Inputs table.",
-        inputs.len(),
-        inputs.join(", ")
-    ));
+    let inputs: Vec<&str> = vars.iter().filter(|v| v.causality == Causality::Input).map(|v| v.name.as_str()).collect();
+    c.push(format!("Inputs ({}): {}; units and sign conventions in the Inputs table.", inputs.len(), inputs.join(", ")));
     if let Some(t) = &desc.track {
         c.push(TrackSheet::new(t).coupling_text());
     }
-    for v in vars
-        .iter()
-        .filter(|v| v.causality == Causality::Parameter && v.variability == Variability::Tunable)
-    {
-        let unit = if v.unit.is_empty() {
-            "1"
-        } else {
-            v.unit.as_str()
-        };
-        c.push(format!(
-            "Tunable parameter {} [{unit}], may change between steps: {}",
-            v.name, v.description
-        ));
+    for v in vars.iter().filter(|v| v.causality == Causality::Parameter && v.variability == Variability::Tunable) {
+        let unit = if v.unit.is_empty() { "1" } else { v.unit.as_str() };
+        c.push(format!("Tunable parameter {} [{unit}], may change between steps: {}", v.name, v.description));
     }
     c.push(
         "Sign conventions (THEORY §1): x forward, y lateral (+y to the left), z down; yaw ψ positive when the front moves \
@@ -1096,14 +897,13 @@ fn coupling(desc: &Description, vars: &[Variable]) -> Vec<String> {
             .into(),
     );
     if desc.direction == Direction::Reverse {
-        c.push("This vehicle runs in reverse: it is the vehicle file turned by 180° (Wickens §9.2); the coordinates keep the \
-             sign conventions of the track axes.".into());
+        c.push(
+            "This vehicle runs in reverse: it is the vehicle file turned by 180° (Wickens §9.2); the coordinates keep the \
+             sign conventions of the track axes."
+                .into(),
+        );
     }
-    let booleans: Vec<&str> = vars
-        .iter()
-        .filter(|v| v.var_type == VarType::Boolean)
-        .map(|v| v.name.as_str())
-        .collect();
+    let booleans: Vec<&str> = vars.iter().filter(|v| v.var_type == VarType::Boolean).map(|v| v.name.as_str()).collect();
     if let (Some(first), Some(last)) = (booleans.first(), booleans.last()) {
         c.push(format!(
             "Boolean outputs ({}: {first} … {last}, the flange contact flags, variability discrete): read them with \

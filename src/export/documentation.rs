@@ -9,10 +9,7 @@ const TEMPLATE: &str = include_str!("../../fmu-template/index.html");
 
 /// Escapes text for HTML.
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
 /// The documentation page of `desc` with its variable table `vars` and `guid`.
@@ -21,10 +18,7 @@ pub fn documentation_html(desc: &Description, vars: &[Variable], guid: &str) -> 
         Ok(sheet) => datasheet_html(&sheet),
         Err(e) => TEMPLATE
             .replace("{{name}}", &esc(&desc.name))
-            .replace(
-                "{{description}}",
-                &format!("invalid vehicle: {}", esc(&e.to_string())),
-            )
+            .replace("{{description}}", &format!("invalid vehicle: {}", esc(&e.to_string())))
             .replace("{{version}}", env!("CARGO_PKG_VERSION"))
             .replace("{{summary}}", "")
             .replace("{{coupling}}", "")
@@ -55,19 +49,12 @@ pub fn datasheet_html(s: &Datasheet) -> String {
         c.parameters,
         c.inputs,
         c.outputs,
-        esc(if s.reference.is_empty() {
-            "not given"
-        } else {
-            &s.reference
-        })
+        esc(if s.reference.is_empty() { "not given" } else { &s.reference })
     );
     let summary = match &s.track {
         Some(t) => summary.replace(
             "<dt>variables</dt>",
-            &format!(
-                "<dt>track</dt><dd>{} (embedded: see Topology)</dd>\n<dt>variables</dt>",
-                esc(&t.summary())
-            ),
+            &format!("<dt>track</dt><dd>{} (embedded: see Topology)</dd>\n<dt>variables</dt>", esc(&t.summary())),
         ),
         None => summary,
     };
@@ -77,24 +64,12 @@ pub fn datasheet_html(s: &Datasheet) -> String {
         interface.push_str(&variables_html(s.rows(causality), false));
     }
     let mut topology = html_table(
-        &[
-            "wheelset",
-            "name",
-            "x (m)",
-            "mass (kg)",
-            "r0 (m)",
-            "λ",
-            "W (N)",
-        ],
+        &["wheelset", "name", "x (m)", "mass (kg)", "r0 (m)", "λ", "W (N)"],
         s.wheelset_rows(" (independently rotating wheels)"),
         &[2, 3, 4, 5, 6],
     );
     if !s.bodies.is_empty() {
-        topology.push_str(&html_table(
-            &["body", "x (m)", "mass (kg)", "freedoms"],
-            s.body_rows(),
-            &[1, 2],
-        ));
+        topology.push_str(&html_table(&["body", "x (m)", "mass (kg)", "freedoms"], s.body_rows(), &[1, 2]));
     }
     topology.push_str(
         "<p>Suspension elements: each is one row of the compatibility matrix (its extension as a combination of \
@@ -112,15 +87,8 @@ pub fn datasheet_html(s: &Datasheet) -> String {
              section continues. The inputs <code>track.curvature</code>, <code>track.cant</code> and <code>track.y0</code> \
              add to it.</p>\n",
         );
-        topology.push_str(&html_table(
-            &TrackSheet::HEADER,
-            t.section_rows(),
-            &[2, 3, 4, 5],
-        ));
-        topology.push_str(&format!(
-            "<p>Lateral irregularity: {}.</p>\n",
-            esc(&t.irregularity_text)
-        ));
+        topology.push_str(&html_table(&TrackSheet::HEADER, t.section_rows(), &[2, 3, 4, 5]));
+        topology.push_str(&format!("<p>Lateral irregularity: {}.</p>\n", esc(&t.irregularity_text)));
     }
     TEMPLATE
         .replace("{{name}}", &esc(&s.model_name))
@@ -190,17 +158,9 @@ fn variables_html<'a>(rows: impl Iterator<Item = &'a VariableRow>, all: bool) ->
     }
     s.push_str("<th>unit</th><th>start</th><th>description</th></tr>\n");
     for r in rows {
-        s.push_str(&format!(
-            "<tr><td class=\"num\">{}</td><td><code>{}</code></td><td>{}</td>",
-            r.index,
-            esc(&r.name),
-            esc(&r.var_type)
-        ));
+        s.push_str(&format!("<tr><td class=\"num\">{}</td><td><code>{}</code></td><td>{}</td>", r.index, esc(&r.name), esc(&r.var_type)));
         if all {
-            s.push_str(&format!(
-                "<td class=\"num\">{}</td><td>{}</td><td>{}</td>",
-                r.value_reference, r.causality, r.variability
-            ));
+            s.push_str(&format!("<td class=\"num\">{}</td><td>{}</td><td>{}</td>", r.value_reference, r.causality, r.variability));
         }
         s.push_str(&format!(
             "<td>{}</td><td class=\"num\">{}</td><td>{}</td></tr>\n",

@@ -26,10 +26,10 @@ pub mod model_description;
 
 pub use datasheet::Datasheet;
 pub use documentation::{datasheet_html, documentation_html};
-pub use model_description::{model_description, MODEL_IDENTIFIER};
+pub use model_description::{MODEL_IDENTIFIER, model_description};
 
-use crate::simulation::{variables, Variable};
-use crate::vehicle::{Assembly, Description, VehicleError, RESOURCE_FILE};
+use crate::simulation::{Variable, variables};
+use crate::vehicle::{Assembly, Description, RESOURCE_FILE, VehicleError};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -97,15 +97,18 @@ pub fn profile_name(kind: &str, base: &str) -> String {
 /// `<` or `>`, followed by a name and a further `/`, or by one of the usual
 /// top-level folders. Units such as `N.m/rad` or `1/m` do not count.
 pub fn absolute_paths(text: &str) -> Vec<String> {
-    const ROOTS: [&str; 14] =
-        ["home", "root", "tmp", "work", "usr", "var", "opt", "etc", "mnt", "media", "srv", "proc", "dev", "Users"];
+    const ROOTS: [&str; 14] = ["home", "root", "tmp", "work", "usr", "var", "opt", "etc", "mnt", "media", "srv", "proc", "dev", "Users"];
     let b = text.as_bytes();
     let name_char = |c: u8| c.is_ascii_alphanumeric() || matches!(c, b'_' | b'.' | b'-' | b'~' | b'+' | b'@' | b'%');
     let mut found: Vec<String> = Vec::new();
     let mut i = 0;
     while i < b.len() {
         let starts = b[i] == b'/'
-            && (i == 0 || matches!(b[i - 1], b' ' | b'\t' | b'\n' | b'\r' | b'"' | b'\'' | b'=' | b'(' | b'[' | b',' | b';' | b':' | b'<' | b'>' | b'/'));
+            && (i == 0
+                || matches!(
+                    b[i - 1],
+                    b' ' | b'\t' | b'\n' | b'\r' | b'"' | b'\'' | b'=' | b'(' | b'[' | b',' | b';' | b':' | b'<' | b'>' | b'/'
+                ));
         if !starts {
             i += 1;
             continue;
@@ -150,7 +153,10 @@ pub fn bundle_profiles(desc: &Description, base_dir: &Path) -> Result<Bundled, E
             if let Some(p) = slot.as_ref() {
                 let path = base_dir.join(p);
                 let data = std::fs::read(&path).map_err(|e| {
-                    ExportError::Vehicle(VehicleError::Field { field: field.into(), message: format!("cannot read {}: {e}", path.display()) })
+                    ExportError::Vehicle(VehicleError::Field {
+                        field: field.into(),
+                        message: format!("cannot read {}: {e}", path.display()),
+                    })
                 })?;
                 let name = Path::new(p).file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "profile".into());
                 let inside = format!("profiles/{}", profile_name(if field.ends_with("wheel") { "wheel" } else { "rail" }, &name));
@@ -236,9 +242,7 @@ pub fn write_fmu_in(desc: &Description, base_dir: &Path, library: &Path, out: &P
     let result = (|| -> std::io::Result<()> {
         let f = std::fs::File::create(&tmp)?;
         let mut zip = zip::ZipWriter::new(f);
-        let opts = zip::write::SimpleFileOptions::default()
-            .compression_method(zip::CompressionMethod::Deflated)
-            .unix_permissions(0o644);
+        let opts = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
         for (name, data) in &files {
             zip.start_file(name.as_str(), opts).map_err(std::io::Error::other)?;
             zip.write_all(data)?;

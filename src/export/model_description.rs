@@ -5,9 +5,9 @@
 //! ModelStructure.
 
 use crate::simulation::{Causality, Role, VarType, Variable};
-use crate::vehicle::{units, Description};
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use crate::vehicle::{Description, units};
 use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 
 /// The model identifier: the name of the shared library in `binaries/`.
 pub const MODEL_IDENTIFIER: &str = "railfmu";
@@ -46,26 +46,25 @@ pub fn model_description(desc: &Description, vars: &[Variable], guid: &str) -> S
     ]);
     ev(&mut w, Event::Start(root));
 
-    ev(&mut w, Event::Empty(BytesStart::new("CoSimulation").with_attributes([
-        ("modelIdentifier", MODEL_IDENTIFIER),
-        ("needsExecutionTool", "false"),
-        ("canHandleVariableCommunicationStepSize", "true"),
-        ("canInterpolateInputs", "false"),
-        ("maxOutputDerivativeOrder", "0"),
-        ("canRunAsynchronuously", "false"),
-        ("canBeInstantiatedOnlyOncePerProcess", "false"),
-        ("canNotUseMemoryManagementFunctions", "true"),
-        ("canGetAndSetFMUstate", "true"),
-        ("canSerializeFMUstate", "true"),
-        ("providesDirectionalDerivative", "false"),
-    ])));
+    ev(
+        &mut w,
+        Event::Empty(BytesStart::new("CoSimulation").with_attributes([
+            ("modelIdentifier", MODEL_IDENTIFIER),
+            ("needsExecutionTool", "false"),
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("canInterpolateInputs", "false"),
+            ("maxOutputDerivativeOrder", "0"),
+            ("canRunAsynchronuously", "false"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", "false"),
+        ])),
+    );
 
     // Units actually used, in the order of the unit table.
-    let used: Vec<&str> = units::UNITS
-        .iter()
-        .map(|(n, _)| *n)
-        .filter(|n| vars.iter().any(|v| v.unit == *n))
-        .collect();
+    let used: Vec<&str> = units::UNITS.iter().map(|(n, _)| *n).filter(|n| vars.iter().any(|v| v.unit == *n)).collect();
     ev(&mut w, Event::Start(BytesStart::new("UnitDefinitions")));
     for name in used {
         let b = units::base(name).expect("unit from the table");
@@ -87,12 +86,15 @@ pub fn model_description(desc: &Description, vars: &[Variable], guid: &str) -> S
     }
     ev(&mut w, Event::End(BytesEnd::new("LogCategories")));
 
-    ev(&mut w, Event::Empty(BytesStart::new("DefaultExperiment").with_attributes([
-        ("startTime", "0.0"),
-        ("stopTime", fmt_f64(DEFAULT_STOP_TIME).as_str()),
-        ("tolerance", fmt_f64(DEFAULT_TOLERANCE).as_str()),
-        ("stepSize", fmt_f64(DEFAULT_STEP).as_str()),
-    ])));
+    ev(
+        &mut w,
+        Event::Empty(BytesStart::new("DefaultExperiment").with_attributes([
+            ("startTime", "0.0"),
+            ("stopTime", fmt_f64(DEFAULT_STOP_TIME).as_str()),
+            ("tolerance", fmt_f64(DEFAULT_TOLERANCE).as_str()),
+            ("stepSize", fmt_f64(DEFAULT_STEP).as_str()),
+        ])),
+    );
 
     ev(&mut w, Event::Start(BytesStart::new("ModelVariables")));
     for (i, v) in vars.iter().enumerate() {
@@ -149,9 +151,7 @@ pub fn model_description(desc: &Description, vars: &[Variable], guid: &str) -> S
     // ay = ÿ + V²κ − gφ0 keeps only the suspension's curvature strain. The
     // flange flag (a Boolean) depends on the alignment as the contact angle
     // does: both are functions of y − y0 alone.
-    let input = |role: Role| {
-        vars.iter().position(|v| v.role == role && v.causality == Causality::Input).map(|i| i + 1)
-    };
+    let input = |role: Role| vars.iter().position(|v| v.role == role && v.causality == Causality::Input).map(|i| i + 1);
     let (speed, y0, kappa, mu) = (input(Role::Speed), input(Role::TrackAlignment), input(Role::TrackCurvature), input(Role::Mu));
     // The cant enters the accelerations where a roll freedom couples to the
     // lateral one through the inertia (declared for every ay: a superset).
@@ -170,9 +170,21 @@ pub fn model_description(desc: &Description, vars: &[Variable], guid: &str) -> S
             Role::Wheel(_, _, q) => {
                 let mut l = match q {
                     W::Q => vec![],
-                    W::Normal => if profiles { vec![y0] } else { vec![] },
+                    W::Normal => {
+                        if profiles {
+                            vec![y0]
+                        } else {
+                            vec![]
+                        }
+                    }
                     W::Delta | W::Flange => vec![y0],
-                    W::FlangeQ => if profiles { vec![y0] } else { vec![] },
+                    W::FlangeQ => {
+                        if profiles {
+                            vec![y0]
+                        } else {
+                            vec![]
+                        }
+                    }
                     W::XiX | W::Spin => vec![speed, y0, kappa],
                     // (the rolling radius at y − y0 and the yaw rate against the rails,
                     // ψ̇ + Vκ, enter the lateral slip of a yawed wheelset)
@@ -198,7 +210,10 @@ pub fn model_description(desc: &Description, vars: &[Variable], guid: &str) -> S
         let mut d: Vec<usize> = list.into_iter().flatten().collect();
         // An actuator force accelerates the bodies it acts on at once (and,
         // with load_height, shifts the wheel loads through the suspension).
-        if matches!(v.role, Role::Acceleration(_)) || (load_transfer && matches!(v.role, Role::Wheel(..) | Role::CreepFx(..) | Role::CreepFy(..) | Role::SumY(_) | Role::PrudhommeMargin(_))) {
+        if matches!(v.role, Role::Acceleration(_))
+            || (load_transfer
+                && matches!(v.role, Role::Wheel(..) | Role::CreepFx(..) | Role::CreepFy(..) | Role::SumY(_) | Role::PrudhommeMargin(_)))
+        {
             d.extend(vars.iter().enumerate().filter(|(_, a)| matches!(a.role, Role::Actuator(_))).map(|(i, _)| i + 1));
         }
         d.sort_unstable();

@@ -32,11 +32,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 ///
 /// # Safety
 /// `c` as in the module documentation.
-unsafe fn with_instance(
-    c: fmi2Component,
-    func: Func,
-    body: impl FnOnce(&mut Instance) -> Result<fmi2Status, FmiError>,
-) -> fmi2Status {
+unsafe fn with_instance(c: fmi2Component, func: Func, body: impl FnOnce(&mut Instance) -> Result<fmi2Status, FmiError>) -> fmi2Status {
     catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: forwarded from the caller.
         match unsafe { Instance::from_handle(c) } {
@@ -177,8 +173,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     unsafe {
         with_instance(c, Func::SetDebugLogging, |inst| {
             let cats = slice(categories, nCategories, "categories")?;
-            let names: Vec<Option<String>> =
-                cats.iter().map(|&p| c_str(p).map(|s| s.to_string_lossy().into_owned())).collect();
+            let names: Vec<Option<String>> = cats.iter().map(|&p| c_str(p).map(|s| s.to_string_lossy().into_owned())).collect();
             inst.set_debug_logging(loggingOn != 0, &names)
         })
     }
@@ -252,12 +247,7 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 /// # Safety
 /// See the module documentation.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Real,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
     // SAFETY: see the module documentation.
     unsafe {
         with_instance(c, Func::GetReal, |inst| {
@@ -312,12 +302,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 /// # Safety
 /// See the module documentation.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2String,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
     // SAFETY: see the module documentation.
     unsafe {
         with_instance(c, Func::GetString, |inst| {
@@ -333,12 +318,7 @@ pub unsafe extern "C" fn fmi2GetString(
 /// # Safety
 /// See the module documentation.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Real,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
     // SAFETY: see the module documentation.
     unsafe {
         with_instance(c, Func::SetReal, |inst| {
@@ -486,11 +466,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 /// # Safety
 /// See the module documentation.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-    c: fmi2Component,
-    FMUstate: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
     // SAFETY: see the module documentation.
     unsafe {
         with_instance(c, Func::SerializedFMUstateSize, |inst| {
@@ -583,9 +559,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 ) -> fmi2Status {
     // SAFETY: see the module documentation.
     unsafe {
-        with_instance(c, Func::SetRealInputDerivatives, |_| {
-            Err(FmiError::Unsupported("input derivatives (canInterpolateInputs = false)"))
-        })
+        with_instance(c, Func::SetRealInputDerivatives, |_| Err(FmiError::Unsupported("input derivatives (canInterpolateInputs = false)")))
     }
 }
 
@@ -618,9 +592,7 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     // SAFETY: see the module documentation.
     unsafe {
         with_instance(c, Func::CancelStep, |_| {
-            Err(FmiError::Unsupported(
-                "cancelling a step (canRunAsynchronuously = false: fmi2DoStep returns only when the step is done)",
-            ))
+            Err(FmiError::Unsupported("cancelling a step (canRunAsynchronuously = false: fmi2DoStep returns only when the step is done)"))
         })
     }
 }
@@ -642,9 +614,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     // SAFETY: see the module documentation.
-    unsafe {
-        with_instance(c, Func::DoStep, |inst| inst.do_step(currentCommunicationPoint, communicationStepSize))
-    }
+    unsafe { with_instance(c, Func::DoStep, |inst| inst.do_step(currentCommunicationPoint, communicationStepSize)) }
 }
 
 /// `fmi2GetStatus`: nothing to report (no asynchronous steps): fmi2Discard.
@@ -686,11 +656,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
 /// # Safety
 /// See the module documentation.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
     // SAFETY: see the module documentation.
     unsafe {
         with_instance(c, Func::GetIntegerStatus, |inst| {
@@ -705,11 +671,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 /// # Safety
 /// See the module documentation.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
     // SAFETY: see the module documentation.
     unsafe {
         with_instance(c, Func::GetBooleanStatus, |inst| {
@@ -728,11 +690,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 /// # Safety
 /// See the module documentation.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2String,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
     // SAFETY: see the module documentation.
     unsafe {
         with_instance(c, Func::GetStringStatus, |inst| {

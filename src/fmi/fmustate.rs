@@ -138,11 +138,7 @@ impl SavedState {
 
     /// Refuses a state taken from another FMU.
     pub fn check_guid(&self, guid: &str) -> Result<(), FmuStateError> {
-        if self.guid == guid {
-            Ok(())
-        } else {
-            Err(FmuStateError::OtherFmu { found: self.guid.clone(), expected: guid.to_string() })
-        }
+        if self.guid == guid { Ok(()) } else { Err(FmuStateError::OtherFmu { found: self.guid.clone(), expected: guid.to_string() }) }
     }
 
     /// The blob.

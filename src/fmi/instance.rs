@@ -14,8 +14,8 @@ use super::log::{Categories, Category, Logger};
 use super::machine::{FmiState, Func};
 use super::types::fmi2Status::{self, fmi2Discard, fmi2Error, fmi2OK};
 use super::types::{
-    fmi2Boolean, fmi2CoSimulation, fmi2DoStepStatus, fmi2False, fmi2True, fmi2LastSuccessfulTime, fmi2ModelExchange, fmi2PendingStatus,
-    fmi2StatusKind, fmi2Terminated, fmi2Type,
+    fmi2Boolean, fmi2CoSimulation, fmi2DoStepStatus, fmi2False, fmi2LastSuccessfulTime, fmi2ModelExchange, fmi2PendingStatus,
+    fmi2StatusKind, fmi2Terminated, fmi2True, fmi2Type,
 };
 use super::uri::{UriError, file_uri_to_path};
 use crate::simulation::{Causality, SimError, Simulation, StepOutcome, VarType, Variability, Variable};
@@ -195,16 +195,20 @@ impl Instance {
     /// Creates an instance, or logs why not and returns None.
     pub fn instantiate(mut log: Logger, args: InstantiateArgs<'_>) -> Option<Box<Instance>> {
         log.categories = if args.logging_on { Categories::all() } else { Categories::none() };
-        let built = catch_unwind(AssertUnwindSafe(|| Instance::build(&args)))
-            .unwrap_or_else(|p| Err(InstantiateError::Panic(panic_message(p))));
+        let built =
+            catch_unwind(AssertUnwindSafe(|| Instance::build(&args))).unwrap_or_else(|p| Err(InstantiateError::Panic(panic_message(p))));
         match built {
             Ok((guid, sim, file)) => {
-                log.log(fmi2OK, Category::Events, &format!(
-                    "fmi2Instantiate: vehicle '{}' from {}, GUID {guid}, {} variables",
-                    sim.description().name,
-                    file.display(),
-                    sim.variables().len()
-                ));
+                log.log(
+                    fmi2OK,
+                    Category::Events,
+                    &format!(
+                        "fmi2Instantiate: vehicle '{}' from {}, GUID {guid}, {} variables",
+                        sim.description().name,
+                        file.display(),
+                        sim.variables().len()
+                    ),
+                );
                 let state = FmiState::Instantiated;
                 Some(Box::new(Instance { magic: MAGIC, log, state, guid, sim, stop_time: None, terminated: false }))
             }
@@ -297,11 +301,8 @@ impl Instance {
             Ok(status) => status,
             Err(e) => {
                 let entering = !matches!(self.state, FmiState::Error | FmiState::Fatal);
-                let hint = if entering {
-                    "; the instance is now in the error state (fmi2Reset, fmi2SetFMUstate or fmi2FreeInstance)"
-                } else {
-                    ""
-                };
+                let hint =
+                    if entering { "; the instance is now in the error state (fmi2Reset, fmi2SetFMUstate or fmi2FreeInstance)" } else { "" };
                 self.log.log(fmi2Error, Category::StatusError, &format!("{name}: {e}{hint}"));
                 if entering {
                     self.state = FmiState::Error;
@@ -425,13 +426,10 @@ impl Instance {
         let before_init_end = matches!(self.state, FmiState::Instantiated | FmiState::InitializationMode);
         match (var.causality, var.variability) {
             (Causality::Output, _) => refuse("it is an output".into()),
-            (Causality::Parameter, Variability::Fixed) if !before_init_end => refuse(format!(
-                "it is a fixed parameter, settable only before fmi2ExitInitializationMode (state is {})",
-                self.state.name()
-            )),
-            _ if matches!(self.state, FmiState::Instantiated | FmiState::InitializationMode | FmiState::StepComplete) => {
-                Ok(())
+            (Causality::Parameter, Variability::Fixed) if !before_init_end => {
+                refuse(format!("it is a fixed parameter, settable only before fmi2ExitInitializationMode (state is {})", self.state.name()))
             }
+            _ if matches!(self.state, FmiState::Instantiated | FmiState::InitializationMode | FmiState::StepComplete) => Ok(()),
             _ => refuse(format!("nothing can be set in state {}", self.state.name())),
         }
     }
@@ -596,9 +594,10 @@ impl Instance {
             other => return Err(FmiError::Argument(format!("status kind {other} is not an fmi2StatusKind (0 to 3)"))),
         };
         if reporter == func {
-            self.cannot_report(func, &format!(
-                "{name}: fmi2DoStep is synchronous and never returns fmi2Pending, so there is no pending step to report on"
-            ))
+            self.cannot_report(
+                func,
+                &format!("{name}: fmi2DoStep is synchronous and never returns fmi2Pending, so there is no pending step to report on"),
+            )
         } else {
             self.cannot_report(func, &format!("{name} is reported by {}, not by {}", reporter.name(), func.name()))
         }
@@ -659,7 +658,13 @@ mod tests {
     fn wrong_state_is_refused_before_the_body_runs() {
         let mut i = instance();
         let mut ran = false;
-        assert_eq!(i.run(Func::DoStep, |_| { ran = true; Ok(fmi2OK) }), fmi2Error);
+        assert_eq!(
+            i.run(Func::DoStep, |_| {
+                ran = true;
+                Ok(fmi2OK)
+            }),
+            fmi2Error
+        );
         assert!(!ran);
         assert_eq!(i.state(), FmiState::Error);
     }

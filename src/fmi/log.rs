@@ -131,14 +131,7 @@ impl Logger {
         // every pointer passed lives until the call returns, and the format
         // "%s" consumes exactly the one string argument given.
         unsafe {
-            callback(
-                self.env,
-                self.instance_name.as_ptr(),
-                status,
-                category.c_name().as_ptr(),
-                c"%s".as_ptr(),
-                text.as_ptr(),
-            );
+            callback(self.env, self.instance_name.as_ptr(), status, category.c_name().as_ptr(), c"%s".as_ptr(), text.as_ptr());
         }
     }
 }

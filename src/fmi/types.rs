@@ -90,9 +90,7 @@ impl fmi2Status {
 /// The host's printf-style logger: `(env, instanceName, status, category, format, ...)`.
 /// This library always calls it with the format `"%s"` and its message as the
 /// single variadic argument.
-pub type fmi2CallbackLogger = Option<
-    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
->;
+pub type fmi2CallbackLogger = Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>;
 /// `calloc`-like allocator (unused: `canNotUseMemoryManagementFunctions = true`).
 pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
 /// `free`-like deallocator (unused).

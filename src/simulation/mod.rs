@@ -21,16 +21,16 @@ pub use state::{SimState, StateError};
 pub use variables::{Causality, Role, VarType, Variability, Variable};
 
 use crate::contact::derailment::{nadal_limit, prudhomme_limit};
-use crate::dynamics::integrate::{Dopri5, IntegrationError, Tolerance};
-use crate::dynamics::stiff::Rosenbrock23;
-use crate::dynamics::nonlinear::{Inputs, NonlinearError, NonlinearModel, WheelsetInput, WheelsetOutput};
-use crate::dynamics::linear::GRAVITY;
 use crate::dynamics::LinearModel;
+use crate::dynamics::integrate::{Dopri5, IntegrationError, Tolerance};
+use crate::dynamics::linear::GRAVITY;
+use crate::dynamics::nonlinear::{Inputs, NonlinearError, NonlinearModel, WheelsetInput, WheelsetOutput};
+use crate::dynamics::stiff::Rosenbrock23;
+use crate::track::Track;
+use crate::vehicle::{Assembly, Description, VehicleError};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use crate::track::Track;
 use variables::WheelQuantity;
-use crate::vehicle::{Assembly, Description, VehicleError};
 
 /// A lateral displacement beyond which the linear model is certainly no
 /// longer valid (the flangeway is about ±10 mm): the run is ended.
@@ -455,10 +455,7 @@ impl Simulation {
             return Err(SimError::NotSettable(var.name.clone(), "it is an output".into()));
         }
         if var.variability == Variability::Fixed && self.state.initialized {
-            return Err(SimError::NotSettable(
-                var.name.clone(),
-                "it is a fixed parameter and initialisation has ended".into(),
-            ));
+            return Err(SimError::NotSettable(var.name.clone(), "it is a fixed parameter and initialisation has ended".into()));
         }
         if var.role == Role::Speed && !(value.is_finite() && value > 0.0) {
             return Err(bad(&format!(
@@ -576,9 +573,11 @@ impl Simulation {
             Err(e) => return Err(e.into()),
         }
         let n = self.model.n;
-        if let Some((i, y)) = self.work.x[..n].iter().enumerate().find(|(i, y)| {
-            self.asm.coords[*i].freedom == crate::vehicle::Freedom::Y && y.abs() > DIVERGENCE_LIMIT
-        }) {
+        if let Some((i, y)) = self.work.x[..n]
+            .iter()
+            .enumerate()
+            .find(|(i, y)| self.asm.coords[*i].freedom == crate::vehicle::Freedom::Y && y.abs() > DIVERGENCE_LIMIT)
+        {
             let name = variables::coordinate_variable_name(&self.asm, i);
             return Ok(StepOutcome::Terminated(format!(
                 "{name} = {y:.4} m exceeds ±{DIVERGENCE_LIMIT} m at t = {:.6} s: the vehicle diverged at V = {v} m/s (unstable), outside the linear model's validity",
@@ -603,11 +602,8 @@ impl Simulation {
                 *x = 0.0;
             }
         }
-        self.state.step_size = if self.nonlinear.is_some() && self.desc.solver.implicit_at(v) {
-            self.stiff.step_size()
-        } else {
-            self.solver.step_size()
-        };
+        self.state.step_size =
+            if self.nonlinear.is_some() && self.desc.solver.implicit_at(v) { self.stiff.step_size() } else { self.solver.step_size() };
         self.state.time = t + h;
         self.state.distance += v * h;
         self.outputs_dirty = true;
@@ -734,8 +730,7 @@ impl Simulation {
         if variables::is_nonlinear(&desc) {
             if self.nonlinear_for.as_ref() != Some(&desc) {
                 let spec = desc.contact.as_ref().expect("nonlinear implies [contact]");
-                let m = NonlinearModel::new(&asm, spec, &self.base_dir)
-                    .map_err(|e: NonlinearError| SimError::Nonlinear(e.to_string()))?;
+                let m = NonlinearModel::new(&asm, spec, &self.base_dir).map_err(|e: NonlinearError| SimError::Nonlinear(e.to_string()))?;
                 self.nonlinear = Some(Arc::new(m));
                 self.nonlinear_for = Some(desc.clone());
             }
@@ -954,7 +949,9 @@ impl Simulation {
                         WheelQuantity::Q => w.q,
                         WheelQuantity::Y => w.y,
                         WheelQuantity::YQ => yq,
-                        WheelQuantity::NadalMargin => nadal_limit(if w.flange { flange_angle.unwrap_or(w.delta) } else { w.delta }, mu) - yq,
+                        WheelQuantity::NadalMargin => {
+                            nadal_limit(if w.flange { flange_angle.unwrap_or(w.delta) } else { w.delta }, mu) - yq
+                        }
                         WheelQuantity::XiX => w.xi_x,
                         WheelQuantity::XiY => w.xi_y,
                         WheelQuantity::Spin => w.spin,
@@ -984,11 +981,7 @@ impl Simulation {
                     let xi_y = vy / v - dir * psi;
                     let delta = w.delta0 + side * w.epsilon * yr / w.l;
                     let spin = dir * rpsi / v + kappa - side * delta / w.r0;
-                    *val = if matches!(var.role, Role::CreepFx(..)) {
-                        -w.f11 * xi_x
-                    } else {
-                        -w.f22 * xi_y - w.f23 * spin
-                    };
+                    *val = if matches!(var.role, Role::CreepFx(..)) { -w.f11 * xi_x } else { -w.f22 * xi_y - w.f23 * spin };
                 }
                 _ => {}
             }

@@ -124,7 +124,12 @@ const WHEEL_QUANTITIES: [(WheelQuantity, &str, &str, &str); 15] = [
     (WheelQuantity::Q, "Q", "N", "vertical wheel load"),
     (WheelQuantity::Y, "Y", "N", "lateral wheel-rail force, positive towards the rail's field side (outwards)"),
     (WheelQuantity::YQ, "YQ", "", "derailment quotient Y/Q"),
-    (WheelQuantity::NadalMargin, "nadal_margin", "", "Nadal's limit (tan δ − μ)/(1 + μ tan δ) at the actual contact angle minus Y/Q (< 0: beyond the limit)"),
+    (
+        WheelQuantity::NadalMargin,
+        "nadal_margin",
+        "",
+        "Nadal's limit (tan δ − μ)/(1 + μ tan δ) at the actual contact angle minus Y/Q (< 0: beyond the limit)",
+    ),
     (WheelQuantity::XiX, "xi_x", "", "longitudinal creepage"),
     (WheelQuantity::XiY, "xi_y", "", "lateral creepage"),
     (WheelQuantity::Spin, "spin", "1/m", "spin creepage"),
@@ -133,7 +138,12 @@ const WHEEL_QUANTITIES: [(WheelQuantity, &str, &str, &str); 15] = [
     (WheelQuantity::Delta, "delta", "rad", "contact angle"),
     (WheelQuantity::Power, "power", "W", "creep power dissipated in the contact, V·Tγ"),
     (WheelQuantity::TGamma, "Tgamma", "N", "wear number Tγ = −(Fx·ξx + Fy·ξy): the creep energy dissipated per metre rolled"),
-    (WheelQuantity::FlangeQ, "flange_Q", "N", "vertical load carried by the flange-side contact point (0 … Q in two-point contact; profiles only)"),
+    (
+        WheelQuantity::FlangeQ,
+        "flange_Q",
+        "N",
+        "vertical load carried by the flange-side contact point (0 … Q in two-point contact; profiles only)",
+    ),
     (WheelQuantity::Flange, "flange", "", "true while the wheel is in flange contact (Boolean)"),
 ];
 
@@ -254,26 +264,59 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
     push("V".into(), Input, Continuous, "m/s",
         "forward speed (magnitude, finite and > 0), e.g. from a longitudinal train model; held over each step; the linear matrices are rebuilt when it changes, the nonlinear model keeps the wheelsets' spin".into(),
         Some(desc.speed), Role::Speed);
-    push("track.y0".into(), Input, Continuous, "m",
+    push(
+        "track.y0".into(),
+        Input,
+        Continuous,
+        "m",
         "lateral alignment of the track centreline under the leading wheelset; trailing wheelsets see it delayed by their distance".into(),
-        Some(0.0), Role::TrackAlignment);
-    push("track.curvature".into(), Input, Continuous, "1/m",
-        "track curvature, positive for a curve towards +y (left)".into(), Some(0.0), Role::TrackCurvature);
-    push("track.cant".into(), Input, Continuous, "rad",
-        "track cant angle, positive raising the right (outer, for a left curve) rail".into(), Some(0.0), Role::TrackCant);
+        Some(0.0),
+        Role::TrackAlignment,
+    );
+    push(
+        "track.curvature".into(),
+        Input,
+        Continuous,
+        "1/m",
+        "track curvature, positive for a curve towards +y (left)".into(),
+        Some(0.0),
+        Role::TrackCurvature,
+    );
+    push(
+        "track.cant".into(),
+        Input,
+        Continuous,
+        "rad",
+        "track cant angle, positive raising the right (outer, for a left curve) rail".into(),
+        Some(0.0),
+        Role::TrackCant,
+    );
     let nonlinear = is_nonlinear(desc);
     if nonlinear {
         let mu = desc.contact.as_ref().map(|c| c.mu);
         push("mu".into(), Input, Continuous, "", "coefficient of friction between wheel and rail".into(), mu, Role::Mu);
         for k in 0..asm.wheelsets.len() {
-            push(format!("wheelset[{}].torque", k + 1), Input, Continuous, "N.m",
-                "traction (positive) or brake (negative) torque about the axle".into(), Some(0.0), Role::Torque(k));
+            push(
+                format!("wheelset[{}].torque", k + 1),
+                Input,
+                Continuous,
+                "N.m",
+                "traction (positive) or brake (negative) torque about the axle".into(),
+                Some(0.0),
+                Role::Torque(k),
+            );
         }
     }
     for k in 0..asm.wheelsets.len() {
-        push(format!("wheelset[{}].steer_torque", k + 1), Input, Continuous, "N.m",
+        push(
+            format!("wheelset[{}].steer_torque", k + 1),
+            Input,
+            Continuous,
+            "N.m",
             "yaw torque applied to the wheelset (active steering), positive turning the front towards +y".into(),
-            Some(0.0), Role::SteerTorque(k));
+            Some(0.0),
+            Role::SteerTorque(k),
+        );
     }
     for (j, e) in desc.element.iter().filter(|e| e.actuator).enumerate() {
         let (unit, what) = match e.kind {
@@ -285,14 +328,22 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
             Some(b) => format!("between {} and {b}", e.a.as_deref().unwrap_or("?")),
             None => format!("between {} and the track", e.a.as_deref().unwrap_or("?")),
         };
-        push(format!("actuator.{}", e.name), Input, Continuous, unit,
-            format!("actuator {what} along element '{}' {between}, positive pushing the first body in +y (+psi, +phi) and the second the opposite way", e.name),
-            Some(0.0), Role::Actuator(j));
+        push(
+            format!("actuator.{}", e.name),
+            Input,
+            Continuous,
+            unit,
+            format!(
+                "actuator {what} along element '{}' {between}, positive pushing the first body in +y (+psi, +phi) and the second the opposite way",
+                e.name
+            ),
+            Some(0.0),
+            Role::Actuator(j),
+        );
     }
     for (k, (name, _)) in asm.params.iter().enumerate() {
         let spec = &desc.parameters[name];
-        push(name.to_string(), Parameter, Fixed, &spec.unit, spec.description.clone(),
-            asm.params.get(name), Role::VehicleParameter(k));
+        push(name.to_string(), Parameter, Fixed, &spec.unit, spec.description.clone(), asm.params.get(name), Role::VehicleParameter(k));
     }
     for i in 0..asm.coords.len() {
         let n = coordinate_variable_name(asm, i);
@@ -326,43 +377,98 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
         } else {
             "under the vehicle's centre"
         };
-        push(acceleration_variable_name(asm, i), Output, Continuous, "m/s2",
-            format!("lateral acceleration of {n} in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant {where_}, g = 9.81 m/s2)"),
-            None, Role::Acceleration(i));
+        push(
+            acceleration_variable_name(asm, i),
+            Output,
+            Continuous,
+            "m/s2",
+            format!(
+                "lateral acceleration of {n} in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant {where_}, g = 9.81 m/s2)"
+            ),
+            None,
+            Role::Acceleration(i),
+        );
     }
     let law = if nonlinear { "creep law of the vehicle file" } else { "linear Kalker" };
     for k in 0..asm.wheelsets.len() {
         for (side, right) in [("left", false), ("right", true)] {
-            push(format!("wheelset[{}].{side}.Fx", k + 1), Output, Continuous, "N",
+            push(
+                format!("wheelset[{}].{side}.Fx", k + 1),
+                Output,
+                Continuous,
+                "N",
                 format!("longitudinal creep force on the {side} wheel ({law}), positive forward"),
-                None, Role::CreepFx(k, right));
-            push(format!("wheelset[{}].{side}.Fy", k + 1), Output, Continuous, "N",
+                None,
+                Role::CreepFx(k, right),
+            );
+            push(
+                format!("wheelset[{}].{side}.Fy", k + 1),
+                Output,
+                Continuous,
+                "N",
                 if nonlinear {
                     format!("lateral creep force on the {side} wheel in the contact plane ({law})")
                 } else {
-                    format!("lateral creep force on the {side} wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels")
+                    format!(
+                        "lateral creep force on the {side} wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels"
+                    )
                 },
-                None, Role::CreepFy(k, right));
+                None,
+                Role::CreepFy(k, right),
+            );
             if nonlinear {
                 for (q, short, unit, what) in WHEEL_QUANTITIES {
-                    push(format!("wheelset[{}].{side}.{short}", k + 1), Output, Continuous, unit,
-                        format!("{what}, {side} wheel"), None, Role::Wheel(k, right, q));
+                    push(
+                        format!("wheelset[{}].{side}.{short}", k + 1),
+                        Output,
+                        Continuous,
+                        unit,
+                        format!("{what}, {side} wheel"),
+                        None,
+                        Role::Wheel(k, right, q),
+                    );
                 }
             }
         }
         if nonlinear {
-            push(format!("wheelset[{}].sumY", k + 1), Output, Continuous, "N",
-                "lateral axle force on the track ΣY, positive towards +y".into(), None, Role::SumY(k));
-            push(format!("wheelset[{}].prudhomme_margin", k + 1), Output, Continuous, "N",
-                "Prud'homme's track-shift limit 10 kN + W/3 minus |ΣY| (< 0: beyond the limit)".into(), None, Role::PrudhommeMargin(k));
-            push(format!("wheelset[{}].omega", k + 1), Output, Continuous, "rad/s",
-                "wheelset spin speed Ω".into(), None, Role::Omega(k));
+            push(
+                format!("wheelset[{}].sumY", k + 1),
+                Output,
+                Continuous,
+                "N",
+                "lateral axle force on the track ΣY, positive towards +y".into(),
+                None,
+                Role::SumY(k),
+            );
+            push(
+                format!("wheelset[{}].prudhomme_margin", k + 1),
+                Output,
+                Continuous,
+                "N",
+                "Prud'homme's track-shift limit 10 kN + W/3 minus |ΣY| (< 0: beyond the limit)".into(),
+                None,
+                Role::PrudhommeMargin(k),
+            );
+            push(format!("wheelset[{}].omega", k + 1), Output, Continuous, "rad/s", "wheelset spin speed Ω".into(), None, Role::Omega(k));
         }
     }
-    push("stability.margin".into(), Output, Continuous, "1/s",
+    push(
+        "stability.margin".into(),
+        Output,
+        Continuous,
+        "1/s",
         "real part of the least-damped eigenvalue of the linear vehicle at the current speed (> 0: unstable)".into(),
-        None, Role::StabilityMargin);
-    push("stability.frequency".into(), Output, Continuous, "Hz",
-        "frequency of the least-damped eigenvalue at the current speed".into(), None, Role::StabilityFrequency);
+        None,
+        Role::StabilityMargin,
+    );
+    push(
+        "stability.frequency".into(),
+        Output,
+        Continuous,
+        "Hz",
+        "frequency of the least-damped eigenvalue at the current speed".into(),
+        None,
+        Role::StabilityFrequency,
+    );
     out
 }

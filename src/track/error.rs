@@ -97,9 +97,7 @@ impl TrackError {
             }
             Self::Field { field, value, allowed } => ((*field).to_string(), format!("{value} is not allowed: {allowed}")),
             Self::Transition { index, reason } => (format!("section[{index}]"), format!("transition: {reason}")),
-            Self::Irregularity { field, value, allowed } => {
-                (format!("irregularity.{field}"), format!("{value} is not allowed: {allowed}"))
-            }
+            Self::Irregularity { field, value, allowed } => (format!("irregularity.{field}"), format!("{value} is not allowed: {allowed}")),
             Self::AlignmentFile { path, line: 0, reason } => (file_field(), format!("{}: {reason}", path.display())),
             Self::AlignmentFile { path, line, reason } => (file_field(), format!("{} line {line}: {reason}", path.display())),
             Self::Io { path, source } => (file_field(), format!("cannot read {}: {source}", path.display())),

@@ -256,7 +256,9 @@ impl IrregularitySpec {
     pub fn build(&self, base_dir: &Path) -> Result<Irregularity, TrackError> {
         let names = || SpectrumName::ALL.iter().map(|n| format!("\"{}\"", n.as_str())).collect::<Vec<_>>().join(", ");
         let source = match (&self.spectrum, &self.file) {
-            (Some(_), Some(f)) => return Err(irr("file", format!("{:?}", f.display().to_string()), "either `spectrum` or `file`, not both")),
+            (Some(_), Some(f)) => {
+                return Err(irr("file", format!("{:?}", f.display().to_string()), "either `spectrum` or `file`, not both"));
+            }
             (None, None) => return Err(irr("spectrum", "(absent)", format!("one of `spectrum` ({}) or `file`", names()))),
             (Some(name), None) => {
                 for (field, given) in [("interpolation", self.interpolation.is_some()), ("offset", self.offset.is_some())] {
@@ -386,10 +388,7 @@ pub fn parse_alignment(text: &str, path: &Path) -> Result<Vec<(f64, f64)>, Track
         if content.is_empty() {
             continue;
         }
-        let fields: Vec<&str> = content
-            .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
-            .filter(|f| !f.is_empty())
-            .collect();
+        let fields: Vec<&str> = content.split(|c: char| c == ',' || c == ';' || c.is_whitespace()).filter(|f| !f.is_empty()).collect();
         let first_line = !seen_data_line;
         seen_data_line = true;
         let numbers: Vec<Option<f64>> = fields.iter().map(|f| f.parse::<f64>().ok()).collect();

@@ -131,18 +131,30 @@ impl GeneratedAlignment {
             return Err(bad("wavelength_min", o.wavelength_min, "a positive wavelength in m"));
         }
         if !(o.wavelength_max.is_finite() && o.wavelength_max > o.wavelength_min) {
-            return Err(bad("wavelength_max", o.wavelength_max, &format!("a wavelength in m longer than wavelength_min = {}", o.wavelength_min)));
+            return Err(bad(
+                "wavelength_max",
+                o.wavelength_max,
+                &format!("a wavelength in m longer than wavelength_min = {}", o.wavelength_min),
+            ));
         }
         if !(o.period.is_finite() && o.period >= 2.0 * o.wavelength_max) {
             return Err(bad("length", o.period, &format!("a period in m of at least twice wavelength_max, {}", 2.0 * o.wavelength_max)));
         }
         let step_wanted = o.step.unwrap_or(o.wavelength_min / 30.0);
         if !(step_wanted.is_finite() && step_wanted > 0.0 && step_wanted <= o.wavelength_min / 8.0) {
-            return Err(bad("step", step_wanted, &format!("a grid step in m, positive and at most wavelength_min/8 = {}", o.wavelength_min / 8.0)));
+            return Err(bad(
+                "step",
+                step_wanted,
+                &format!("a grid step in m, positive and at most wavelength_min/8 = {}", o.wavelength_min / 8.0),
+            ));
         }
         let n_f = (o.period / step_wanted).ceil();
         if n_f > MAX_GRID_POINTS as f64 {
-            return Err(bad("step", step_wanted, &format!("a step giving at most {MAX_GRID_POINTS} grid points over the period {} m", o.period)));
+            return Err(bad(
+                "step",
+                step_wanted,
+                &format!("a step giving at most {MAX_GRID_POINTS} grid points over the period {} m", o.period),
+            ));
         }
         let n = n_f as usize;
         let step = o.period / n as f64;

@@ -50,8 +50,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::TrackError;
 use super::G;
+use super::error::TrackError;
 
 /// Largest ε = L·|Δκ|/2 for which a cubic-parabola transition exists (see the
 /// module documentation): ε̃/(1 + ε̃²)^{3/2} at ε̃ = 1/√5.
@@ -218,9 +218,7 @@ impl Ramp {
                 let f1 = |v: f64| c * v * v / (2.0 * (1.0 + eps * eps * v * v * v * v).sqrt());
                 (f1(u), gauss_legendre(f1, 0.0, u))
             }
-            Self::Cosine => {
-                (u / 2.0 - (PI * u).sin() / (2.0 * PI), u * u / 4.0 + ((PI * u).cos() - 1.0) / (2.0 * PI * PI))
-            }
+            Self::Cosine => (u / 2.0 - (PI * u).sin() / (2.0 * PI), u * u / 4.0 + ((PI * u).cos() - 1.0) / (2.0 * PI * PI)),
             Self::Bloss => (u * u * u - u * u * u * u / 2.0, u * u * u * u / 4.0 - u * u * u * u * u / 10.0),
         }
     }
@@ -229,20 +227,10 @@ impl Ramp {
 /// ∫ₐᵇ g by 10-point Gauss–Legendre on two halves (exact for polynomials of
 /// degree 19; relative error below 1e-14 for the smooth integrands used here).
 fn gauss_legendre(g: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    const X: [f64; 5] = [
-        0.148_874_338_981_631_2,
-        0.433_395_394_129_247_2,
-        0.679_409_568_299_024_4,
-        0.865_063_366_688_984_5,
-        0.973_906_528_517_171_7,
-    ];
-    const W: [f64; 5] = [
-        0.295_524_224_714_752_9,
-        0.269_266_719_309_996_4,
-        0.219_086_362_515_982,
-        0.149_451_349_150_580_6,
-        0.066_671_344_308_688_1,
-    ];
+    const X: [f64; 5] =
+        [0.148_874_338_981_631_2, 0.433_395_394_129_247_2, 0.679_409_568_299_024_4, 0.865_063_366_688_984_5, 0.973_906_528_517_171_7];
+    const W: [f64; 5] =
+        [0.295_524_224_714_752_9, 0.269_266_719_309_996_4, 0.219_086_362_515_982, 0.149_451_349_150_580_6, 0.066_671_344_308_688_1];
     let mut sum = 0.0;
     let m = (a + b) / 2.0;
     for (lo, hi) in [(a, m), (m, b)] {
@@ -566,11 +554,7 @@ impl Layout {
                 let (dt, dy) = seg.heading_offset_increment(x);
                 let (theta, y) = (seg.theta0 + dt, seg.y0 + seg.theta0 * x + dy);
                 let extra = s - seg.start - x; // beyond the end
-                if extra > 0.0 {
-                    (theta + seg.k1 * extra, y + theta * extra + seg.k1 * extra * extra / 2.0)
-                } else {
-                    (theta, y)
-                }
+                if extra > 0.0 { (theta + seg.k1 * extra, y + theta * extra + seg.k1 * extra * extra / 2.0) } else { (theta, y) }
             }
         }
     }

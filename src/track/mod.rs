@@ -219,9 +219,6 @@ impl Track {
     /// The description of this track's layout, as a track file would hold it
     /// (the irregularity, which may come from a file, is not reconstructed).
     pub fn layout_spec(&self) -> TrackSpec {
-        TrackSpec {
-            sections: self.layout.sections().iter().map(SectionSpec::from_section).collect(),
-            ..TrackSpec::default()
-        }
+        TrackSpec { sections: self.layout.sections().iter().map(SectionSpec::from_section).collect(), ..TrackSpec::default() }
     }
 }

@@ -278,12 +278,7 @@ impl Assembly {
             };
             let iy = coords.len();
             for fr in [Freedom::Y, Freedom::Psi] {
-                coords.push(Coordinate {
-                    name: format!("{}.{}", w.name, fr.as_str()),
-                    freedom: fr,
-                    wheelset: Some(i),
-                    body: None,
-                });
+                coords.push(Coordinate { name: format!("{}.{}", w.name, fr.as_str()), freedom: fr, wheelset: Some(i), body: None });
             }
             let ws = Wheelset {
                 name: w.name.clone(),
@@ -330,18 +325,10 @@ impl Assembly {
                     Freedom::Psi => (yaw_inertia, "yaw_inertia"),
                 };
                 if inertia <= 0.0 {
-                    return Err(VehicleError::field(
-                        f(field),
-                        format!("{inertia}: must be > 0 for a body with freedom '{}'", fd.as_str()),
-                    ));
+                    return Err(VehicleError::field(f(field), format!("{inertia}: must be > 0 for a body with freedom '{}'", fd.as_str())));
                 }
                 idx[*fd as usize] = Some(coords.len());
-                coords.push(Coordinate {
-                    name: format!("{}.{}", b.name, fd.as_str()),
-                    freedom: *fd,
-                    wheelset: None,
-                    body: Some(i),
-                });
+                coords.push(Coordinate { name: format!("{}.{}", b.name, fd.as_str()), freedom: *fd, wheelset: None, body: Some(i) });
             }
             bodies.push(Body {
                 name: b.name.clone(),
@@ -382,7 +369,10 @@ impl Assembly {
                 return Err(VehicleError::field(f("force_table"), "give either stiffness or force_table, not both"));
             }
             if damper.is_some() && (e.damping.is_some() || e.series_stiffness.is_some()) {
-                return Err(VehicleError::field(f("damping_table"), "give either damping (with series_stiffness) or damping_table, not both"));
+                return Err(VehicleError::field(
+                    f("damping_table"),
+                    "give either damping (with series_stiffness) or damping_table, not both",
+                ));
             }
             // A table enters the linear model with its slope at zero.
             let stiffness = match &spring {
@@ -398,16 +388,24 @@ impl Assembly {
                 (Some(c), Some(k)) => {
                     let (c, k) = (params.eval(c, &f("clearance"))?, params.eval(k, &f("stop_stiffness"))?);
                     if !(c >= 0.0 && k >= 0.0) {
-                        return Err(VehicleError::field(f("clearance"), format!("clearance {c} and stop_stiffness {k}: both must be >= 0")));
+                        return Err(VehicleError::field(
+                            f("clearance"),
+                            format!("clearance {c} and stop_stiffness {k}: both must be >= 0"),
+                        ));
                     }
                     Some((c, k))
                 }
-                (Some(_), None) => return Err(VehicleError::field(f("stop_stiffness"), "a bump stop needs stop_stiffness with its clearance")),
+                (Some(_), None) => {
+                    return Err(VehicleError::field(f("stop_stiffness"), "a bump stop needs stop_stiffness with its clearance"));
+                }
                 (None, Some(_)) => return Err(VehicleError::field(f("clearance"), "a bump stop needs clearance with its stop_stiffness")),
             };
             if e.actuator {
                 if e.kind == ElementKind::Row {
-                    return Err(VehicleError::field(f("actuator"), "allowed on elements of kind lateral, yaw or roll (the force needs a unit)"));
+                    return Err(VehicleError::field(
+                        f("actuator"),
+                        "allowed on elements of kind lateral, yaw or roll (the force needs a unit)",
+                    ));
                 }
                 let ok = e.name.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
                     && e.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
@@ -418,8 +416,11 @@ impl Assembly {
                     ));
                 }
             }
-            let nonlinear = (stop.is_some() || spring.is_some() || damper.is_some())
-                .then(|| NonlinearElement { stop, spring: spring.clone(), damper: damper.clone() });
+            let nonlinear = (stop.is_some() || spring.is_some() || damper.is_some()).then(|| NonlinearElement {
+                stop,
+                spring: spring.clone(),
+                damper: damper.clone(),
+            });
             for (v, name) in [(stiffness, "stiffness"), (damping, "damping")] {
                 if v < 0.0 {
                     return Err(VehicleError::field(f(name), format!("{v}: must be >= 0")));
@@ -443,17 +444,13 @@ impl Assembly {
             let lookup = |field: &str, name: &Option<String>| -> Result<Option<Node>, VehicleError> {
                 match name.as_deref() {
                     None | Some("ground") => Ok(None),
-                    Some(nm) => node(nm).map(Some).ok_or_else(|| {
-                        VehicleError::field(f(field), format!("unknown body '{nm}' (known: ground, {})", known()))
-                    }),
+                    Some(nm) => node(nm)
+                        .map(Some)
+                        .ok_or_else(|| VehicleError::field(f(field), format!("unknown body '{nm}' (known: ground, {})", known()))),
                 }
             };
             let forbid = |present: bool, field: &str| -> Result<(), VehicleError> {
-                if present {
-                    Err(VehicleError::field(f(field), format!("not used by kind '{:?}'", e.kind).to_lowercase()))
-                } else {
-                    Ok(())
-                }
+                if present { Err(VehicleError::field(f(field), format!("not used by kind '{:?}'", e.kind).to_lowercase())) } else { Ok(()) }
             };
             match e.kind {
                 ElementKind::Row => {
@@ -461,9 +458,10 @@ impl Assembly {
                     forbid(e.b.is_some(), "b")?;
                     forbid(e.x.is_some(), "x")?;
                     forbid(e.za.is_some() || e.zb.is_some(), "za")?;
-                    let coeffs = e.coefficients.as_ref().ok_or_else(|| {
-                        VehicleError::field(f("coefficients"), "kind 'row' needs coefficients = { \"w1.y\" = 1, … }")
-                    })?;
+                    let coeffs = e
+                        .coefficients
+                        .as_ref()
+                        .ok_or_else(|| VehicleError::field(f("coefficients"), "kind 'row' needs coefficients = { \"w1.y\" = 1, … }"))?;
                     for (cname, v) in coeffs {
                         let j = coords.iter().position(|c| &c.name == cname).ok_or_else(|| {
                             VehicleError::field(
@@ -506,17 +504,27 @@ impl Assembly {
                         let d = x - nd.x;
                         match kind {
                             ElementKind::Lateral => {
-                                if let Some(j) = nd.iy { row[j] += s; }
-                                if let Some(j) = nd.ipsi { row[j] += s * d; }
-                                if let Some(j) = nd.iphi { row[j] -= s * z; }
+                                if let Some(j) = nd.iy {
+                                    row[j] += s;
+                                }
+                                if let Some(j) = nd.ipsi {
+                                    row[j] += s * d;
+                                }
+                                if let Some(j) = nd.iphi {
+                                    row[j] -= s * z;
+                                }
                                 curvature -= s * d * d / 2.0;
                             }
                             ElementKind::Yaw => {
-                                if let Some(j) = nd.ipsi { row[j] += s; }
+                                if let Some(j) = nd.ipsi {
+                                    row[j] += s;
+                                }
                                 curvature += s * nd.x;
                             }
                             ElementKind::Roll => {
-                                if let Some(j) = nd.iphi { row[j] += s; }
+                                if let Some(j) = nd.iphi {
+                                    row[j] += s;
+                                }
                             }
                             ElementKind::Row => unreachable!(),
                         }
@@ -528,7 +536,16 @@ impl Assembly {
                     }
                 }
             }
-            elements.push(Element { name: e.name.clone(), row, curvature, stiffness, damping, series_stiffness, nonlinear, actuator: e.actuator });
+            elements.push(Element {
+                name: e.name.clone(),
+                row,
+                curvature,
+                stiffness,
+                damping,
+                series_stiffness,
+                nonlinear,
+                actuator: e.actuator,
+            });
         }
 
         if let Some(c) = &desc.contact {

@@ -17,8 +17,8 @@ pub mod units;
 
 pub use assembly::{Assembly, Body, Characteristic, Coordinate, Element, NonlinearElement, Wheelset};
 pub use description::{
-    BodySpec, ContactSpec, Description, Direction, ModelKind, ElementKind, ElementSpec, Freedom, ParameterSpec, SolverMethod,
-    SolverSpec, Value, WheelsetSpec,
+    BodySpec, ContactSpec, Description, Direction, ElementKind, ElementSpec, Freedom, ModelKind, ParameterSpec, SolverMethod, SolverSpec,
+    Value, WheelsetSpec,
 };
 pub use params::Params;
 
@@ -58,10 +58,8 @@ impl VehicleError {
 impl Description {
     /// Reads a description from TOML text; `source_name` appears in errors.
     pub fn from_toml(text: &str, source_name: &str) -> Result<Description, VehicleError> {
-        let d: Description = toml::from_str(text).map_err(|e| VehicleError::Syntax {
-            source_name: source_name.to_string(),
-            message: e.to_string().trim_end().to_string(),
-        })?;
+        let d: Description = toml::from_str(text)
+            .map_err(|e| VehicleError::Syntax { source_name: source_name.to_string(), message: e.to_string().trim_end().to_string() })?;
         // Validate everything now, so that a bad file fails where it is read.
         Assembly::new(&d)?;
         Ok(d)
@@ -75,10 +73,7 @@ impl Description {
     /// Sets the named parameter to a number (the `--set NAME=VALUE` of the CLI).
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), VehicleError> {
         if !value.is_finite() {
-            return Err(VehicleError::field(
-                format!("parameter '{name}'"),
-                format!("{value} is not a finite number"),
-            ));
+            return Err(VehicleError::field(format!("parameter '{name}'"), format!("{value} is not a finite number")));
         }
         match self.parameters.get_mut(name) {
             Some(p) => {
@@ -99,12 +94,10 @@ impl Description {
     /// Applies `NAME=VALUE` settings as given on the command line.
     pub fn apply_settings(&mut self, settings: &[String]) -> Result<(), VehicleError> {
         for s in settings {
-            let (name, value) = s.split_once('=').ok_or_else(|| {
-                VehicleError::field(format!("--set {s}"), "expected NAME=VALUE, e.g. kyd=0.1e6")
-            })?;
-            let v: f64 = value.trim().parse().map_err(|_| {
-                VehicleError::field(format!("--set {s}"), format!("'{value}' is not a number"))
-            })?;
+            let (name, value) =
+                s.split_once('=').ok_or_else(|| VehicleError::field(format!("--set {s}"), "expected NAME=VALUE, e.g. kyd=0.1e6"))?;
+            let v: f64 =
+                value.trim().parse().map_err(|_| VehicleError::field(format!("--set {s}"), format!("'{value}' is not a number")))?;
             self.set(name.trim(), v)?;
         }
         Assembly::new(self)?;
@@ -120,11 +113,7 @@ pub fn load(name_or_path: &str) -> Result<Description, VehicleError> {
     let path = Path::new(name_or_path);
     match std::fs::read_to_string(path) {
         Ok(text) => Description::from_toml(&text, name_or_path),
-        Err(e) => Err(VehicleError::NotFound(
-            name_or_path.to_string(),
-            builtin::names().join(", "),
-            e.to_string(),
-        )),
+        Err(e) => Err(VehicleError::NotFound(name_or_path.to_string(), builtin::names().join(", "), e.to_string())),
     }
 }
 

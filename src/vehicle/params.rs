@@ -30,9 +30,7 @@ impl Params {
             }
             let e = match &p.value {
                 Value::Num(v) => Expr::Num(*v),
-                Value::Expr(s) => Expr::parse(s).map_err(|e| {
-                    VehicleError::field(format!("parameter '{name}'.value"), e.to_string())
-                })?,
+                Value::Expr(s) => Expr::parse(s).map_err(|e| VehicleError::field(format!("parameter '{name}'.value"), e.to_string()))?,
             };
             parsed.insert(name.clone(), e);
         }
@@ -72,8 +70,7 @@ impl Params {
 
 fn is_identifier(s: &str) -> bool {
     let mut c = s.chars();
-    matches!(c.next(), Some(ch) if ch.is_ascii_alphabetic() || ch == '_')
-        && c.all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
+    matches!(c.next(), Some(ch) if ch.is_ascii_alphabetic() || ch == '_') && c.all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
 }
 
 fn eval_param(
@@ -87,26 +84,18 @@ fn eval_param(
     }
     if stack.iter().any(|s| s == name) {
         stack.push(name.to_string());
-        return Err(VehicleError::field(
-            format!("parameter '{}'", stack[0]),
-            format!("depends on itself: {}", stack.join(" -> ")),
-        ));
+        return Err(VehicleError::field(format!("parameter '{}'", stack[0]), format!("depends on itself: {}", stack.join(" -> "))));
     }
     let expr = &parsed[name];
     stack.push(name.to_string());
     for dep in expr.names() {
         if !parsed.contains_key(dep) {
-            return Err(VehicleError::field(
-                format!("parameter '{name}'.value"),
-                format!("unknown parameter '{dep}'"),
-            ));
+            return Err(VehicleError::field(format!("parameter '{name}'.value"), format!("unknown parameter '{dep}'")));
         }
         eval_param(dep, parsed, values, stack)?;
     }
     stack.pop();
-    let v = expr
-        .eval(&|n| values.get(n).copied())
-        .map_err(|e| VehicleError::field(format!("parameter '{name}'.value"), e.to_string()))?;
+    let v = expr.eval(&|n| values.get(n).copied()).map_err(|e| VehicleError::field(format!("parameter '{name}'.value"), e.to_string()))?;
     values.insert(name.to_string(), v);
     Ok(v)
 }

@@ -41,14 +41,7 @@ pub const LAST_SUCCESSFUL_TIME: c_int = 2;
 pub const TERMINATED: c_int = 3;
 
 /// The capture logger's signature (see the module documentation).
-pub type LoggerFn = unsafe extern "C" fn(
-    *mut c_void,
-    *const c_char,
-    c_int,
-    *const c_char,
-    *const c_char,
-    *const c_char,
-);
+pub type LoggerFn = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
 
 #[repr(C)]
 pub struct Callbacks {
@@ -105,17 +98,8 @@ pub struct Api {
     _lib: libloading::Library,
     pub GetTypesPlatform: unsafe extern "C" fn() -> *const c_char,
     pub GetVersion: unsafe extern "C" fn() -> *const c_char,
-    pub SetDebugLogging:
-        unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> Status,
-    pub Instantiate: unsafe extern "C" fn(
-        *const c_char,
-        c_int,
-        *const c_char,
-        *const c_char,
-        *const Callbacks,
-        c_int,
-        c_int,
-    ) -> Component,
+    pub SetDebugLogging: unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> Status,
+    pub Instantiate: unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Component,
     pub FreeInstance: unsafe extern "C" fn(Component),
     pub SetupExperiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status,
     pub EnterInitializationMode: Simple,
@@ -129,28 +113,16 @@ pub struct Api {
     pub SetReal: unsafe extern "C" fn(Component, *const Vr, usize, *const f64) -> Status,
     pub SetInteger: unsafe extern "C" fn(Component, *const Vr, usize, *const c_int) -> Status,
     pub SetBoolean: unsafe extern "C" fn(Component, *const Vr, usize, *const c_int) -> Status,
-    pub SetString:
-        unsafe extern "C" fn(Component, *const Vr, usize, *const *const c_char) -> Status,
+    pub SetString: unsafe extern "C" fn(Component, *const Vr, usize, *const *const c_char) -> Status,
     pub GetFMUstate: unsafe extern "C" fn(Component, *mut FmuState) -> Status,
     pub SetFMUstate: unsafe extern "C" fn(Component, FmuState) -> Status,
     pub FreeFMUstate: unsafe extern "C" fn(Component, *mut FmuState) -> Status,
     pub SerializedFMUstateSize: unsafe extern "C" fn(Component, FmuState, *mut usize) -> Status,
     pub SerializeFMUstate: unsafe extern "C" fn(Component, FmuState, *mut c_char, usize) -> Status,
-    pub DeSerializeFMUstate:
-        unsafe extern "C" fn(Component, *const c_char, usize, *mut FmuState) -> Status,
-    pub GetDirectionalDerivative: unsafe extern "C" fn(
-        Component,
-        *const Vr,
-        usize,
-        *const Vr,
-        usize,
-        *const f64,
-        *mut f64,
-    ) -> Status,
-    pub SetRealInputDerivatives:
-        unsafe extern "C" fn(Component, *const Vr, usize, *const c_int, *const f64) -> Status,
-    pub GetRealOutputDerivatives:
-        unsafe extern "C" fn(Component, *const Vr, usize, *const c_int, *mut f64) -> Status,
+    pub DeSerializeFMUstate: unsafe extern "C" fn(Component, *const c_char, usize, *mut FmuState) -> Status,
+    pub GetDirectionalDerivative: unsafe extern "C" fn(Component, *const Vr, usize, *const Vr, usize, *const f64, *mut f64) -> Status,
+    pub SetRealInputDerivatives: unsafe extern "C" fn(Component, *const Vr, usize, *const c_int, *const f64) -> Status,
+    pub GetRealOutputDerivatives: unsafe extern "C" fn(Component, *const Vr, usize, *const c_int, *mut f64) -> Status,
     pub DoStep: unsafe extern "C" fn(Component, f64, f64, c_int) -> Status,
     pub CancelStep: Simple,
     pub GetStatus: unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status,
@@ -164,15 +136,8 @@ pub struct Api {
 /// folder (`target/<profile>/deps/fmi_host-…`).
 pub fn library_path() -> PathBuf {
     let exe = std::env::current_exe().expect("the test knows where it runs");
-    let profile_dir = exe
-        .parent()
-        .and_then(Path::parent)
-        .expect("target/<profile>/deps/<test>");
-    profile_dir.join(format!(
-        "{}railfmu{}",
-        std::env::consts::DLL_PREFIX,
-        std::env::consts::DLL_SUFFIX
-    ))
+    let profile_dir = exe.parent().and_then(Path::parent).expect("target/<profile>/deps/<test>");
+    profile_dir.join(format!("{}railfmu{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX))
 }
 
 /// The loaded library (once per test process).
@@ -237,15 +202,10 @@ pub fn api() -> &'static Api {
 
 /// Refuses a library older than the FMI sources it should contain.
 fn check_fresh(lib: &Path) {
-    let built = std::fs::metadata(lib)
-        .and_then(|m| m.modified())
-        .expect("library metadata");
+    let built = std::fs::metadata(lib).and_then(|m| m.modified()).expect("library metadata");
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/fmi");
     for entry in std::fs::read_dir(&src).expect("src/fmi exists").flatten() {
-        let changed = entry
-            .metadata()
-            .and_then(|m| m.modified())
-            .expect("source metadata");
+        let changed = entry.metadata().and_then(|m| m.modified()).expect("source metadata");
         assert!(
             changed <= built,
             "{} is older than {}: run `cargo build --release` again before the tests",
@@ -287,9 +247,7 @@ impl Sink {
     /// The last message, which must exist and contain every one of `parts`.
     pub fn expect_last(&self, status: Status, parts: &[&str]) -> Message {
         let all = self.all();
-        let m = all.last().unwrap_or_else(|| {
-            panic!("nothing was logged; expected a message containing {parts:?}")
-        });
+        let m = all.last().unwrap_or_else(|| panic!("nothing was logged; expected a message containing {parts:?}"));
         assert_eq!(m.status, status, "status of {m:?}");
         for p in parts {
             assert!(m.text.contains(p), "message {:?} lacks {p:?}", m.text);
@@ -340,13 +298,7 @@ pub unsafe extern "C" fn capture(
         eprintln!("[{instance}] {category} {status}: {message}");
     }
     if let Ok(mut m) = sink.messages.lock() {
-        m.push(Message {
-            instance,
-            status,
-            category,
-            format,
-            text: message,
-        });
+        m.push(Message { instance, status, category, format, text: message });
     }
 }
 
@@ -372,24 +324,13 @@ impl Fmu {
     }
 
     /// A folder with the given vehicle.toml text (None: no file).
-    pub fn with_resource(
-        label: &str,
-        toml: Option<&str>,
-        desc: railfmu::vehicle::Description,
-    ) -> Fmu {
+    pub fn with_resource(label: &str, toml: Option<&str>, desc: railfmu::vehicle::Description) -> Fmu {
         let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-        let dir = std::env::temp_dir().join(format!(
-            "railfmu fmi host 100% {} {label} {n}",
-            std::process::id()
-        ));
+        let dir = std::env::temp_dir().join(format!("railfmu fmi host 100% {} {label} {n}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(dir.join("resources")).unwrap();
         if let Some(text) = toml {
-            std::fs::write(
-                dir.join("resources").join(railfmu::vehicle::RESOURCE_FILE),
-                text,
-            )
-            .unwrap();
+            std::fs::write(dir.join("resources").join(railfmu::vehicle::RESOURCE_FILE), text).unwrap();
         }
         let guid = desc.guid();
         Fmu { dir, guid, desc }
@@ -401,10 +342,7 @@ impl Fmu {
 
     /// `file://` + the percent-encoded path of `resources` (fmpy's form).
     pub fn uri(&self) -> String {
-        format!(
-            "file://{}",
-            percent_encode(self.resources().to_str().unwrap())
-        )
+        format!("file://{}", percent_encode(self.resources().to_str().unwrap()))
     }
 
     pub fn vr(&self, name: &str) -> Vr {
@@ -493,31 +431,13 @@ pub fn instantiate(args: &Args) -> Result<Slave, Vec<Message>> {
         component_environment: (&*log as *const Sink).cast_mut().cast(),
     };
     let (name, guid, uri) = (cstring(&args.name), cstring(&args.guid), cstring(&args.uri));
-    let cb: *const Callbacks = if args.callbacks {
-        &callbacks
-    } else {
-        std::ptr::null()
-    };
+    let cb: *const Callbacks = if args.callbacks { &callbacks } else { std::ptr::null() };
     // SAFETY: valid strings or NULL; the callbacks live during the call.
-    let c = unsafe {
-        (api.Instantiate)(
-            ptr(&name),
-            args.fmu_type,
-            ptr(&guid),
-            ptr(&uri),
-            cb,
-            0,
-            c_int::from(args.logging_on),
-        )
-    };
+    let c = unsafe { (api.Instantiate)(ptr(&name), args.fmu_type, ptr(&guid), ptr(&uri), cb, 0, c_int::from(args.logging_on)) };
     // The struct ends here: the FMU must have copied what it keeps.
     #[allow(clippy::drop_non_drop)]
     drop(callbacks);
-    if c.is_null() {
-        Err(log.take())
-    } else {
-        Ok(Slave { api, c, log })
-    }
+    if c.is_null() { Err(log.take()) } else { Ok(Slave { api, c, log }) }
 }
 
 impl Slave {
@@ -608,10 +528,7 @@ impl Slave {
         assert_eq!(s, OK, "fmi2GetBoolean: {:?}", self.log.all().last());
         v.iter()
             .map(|&b| {
-                assert!(
-                    b == 0 || b == 1,
-                    "fmi2GetBoolean wrote {b}, neither fmi2True nor fmi2False"
-                );
+                assert!(b == 0 || b == 1, "fmi2GetBoolean wrote {b}, neither fmi2True nor fmi2False");
                 b == 1
             })
             .collect()
@@ -634,12 +551,7 @@ impl Slave {
         (0..n)
             .map(|k| {
                 let t = t0 + k as f64 * h;
-                assert_eq!(
-                    self.do_step(t, h),
-                    OK,
-                    "step {k} at t = {t}: {:?}",
-                    self.log.all().last()
-                );
+                assert_eq!(self.do_step(t, h), OK, "step {k} at t = {t}: {:?}", self.log.all().last());
                 self.reals(outputs).iter().map(|v| v.to_bits()).collect()
             })
             .collect()
@@ -664,16 +576,10 @@ impl Slave {
     pub fn serialize(&self, state: FmuState) -> Vec<u8> {
         let mut size = 0usize;
         // SAFETY: a live instance, a valid out pointer.
-        assert_eq!(
-            unsafe { (self.api.SerializedFMUstateSize)(self.c, state, &mut size) },
-            OK
-        );
+        assert_eq!(unsafe { (self.api.SerializedFMUstateSize)(self.c, state, &mut size) }, OK);
         let mut buf = vec![0u8; size];
         // SAFETY: a buffer of `size` bytes.
-        assert_eq!(
-            unsafe { (self.api.SerializeFMUstate)(self.c, state, buf.as_mut_ptr().cast(), size) },
-            OK
-        );
+        assert_eq!(unsafe { (self.api.SerializeFMUstate)(self.c, state, buf.as_mut_ptr().cast(), size) }, OK);
         buf
     }
 
@@ -697,10 +603,7 @@ impl Slave {
     }
 
     pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> Status {
-        let owned: Vec<CString> = categories
-            .iter()
-            .map(|c| CString::new(*c).unwrap())
-            .collect();
+        let owned: Vec<CString> = categories.iter().map(|c| CString::new(*c).unwrap()).collect();
         let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: an array of nCategories strings.
         unsafe { (self.api.SetDebugLogging)(self.c, c_int::from(on), ptrs.len(), ptrs.as_ptr()) }

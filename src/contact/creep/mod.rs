@@ -136,9 +136,7 @@ impl CreepLaw {
 
 /// Inputs every law can work with; anything else gives zero forces.
 pub(crate) fn valid(p: &ContactPatch, i: &CreepInput) -> bool {
-    let finite = [i.xi_x, i.xi_y, i.spin, i.normal_force, i.mu, i.speed, p.a, p.b, p.shear_modulus]
-        .iter()
-        .all(|v| v.is_finite());
+    let finite = [i.xi_x, i.xi_y, i.spin, i.normal_force, i.mu, i.speed, p.a, p.b, p.shear_modulus].iter().all(|v| v.is_finite());
     let c = p.coefficients;
     finite
         && i.normal_force > 0.0

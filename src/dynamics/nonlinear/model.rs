@@ -279,10 +279,8 @@ impl NonlinearModel {
         if n > MAX_COORDS {
             return Err(field("coordinates", format!("{n} coordinates: the nonlinear model allows at most {MAX_COORDS}")));
         }
-        let law: CreepLaw = contact
-            .creep_law
-            .parse()
-            .map_err(|e: crate::contact::creep::UnknownLaw| field("contact.creep_law", e.to_string()))?;
+        let law: CreepLaw =
+            contact.creep_law.parse().map_err(|e: crate::contact::creep::UnknownLaw| field("contact.creep_law", e.to_string()))?;
         let (g, nu) = (contact.shear_modulus, contact.poisson);
         if !(g > 0.0 && g.is_finite()) {
             return Err(field("contact.shear_modulus", format!("{g}: must be > 0")));
@@ -290,16 +288,27 @@ impl NonlinearModel {
         if let Some(h) = contact.load_height
             && !(h > 0.0 && h <= 10.0)
         {
-            return Err(field("contact.load_height", format!("{h} m: must be > 0 and ≤ 10 m (the height above the rail top of the carried centre of mass), or absent for equal wheel loads")));
+            return Err(field(
+                "contact.load_height",
+                format!(
+                    "{h} m: must be > 0 and ≤ 10 m (the height above the rail top of the carried centre of mass), or absent for equal wheel loads"
+                ),
+            ));
         }
         let geometry = match (&contact.wheel, &contact.rail) {
             (Some(w), Some(r)) => {
                 let wp = base_dir.join(w);
                 let rp = base_dir.join(r);
-                let wheel = read_profile(&wp, Some(ProfileKind::Wheel))
-                    .map_err(|source| NonlinearError::Profile { field: "wheel", path: wp.clone(), source })?;
-                let rail = read_profile(&rp, Some(ProfileKind::Rail))
-                    .map_err(|source| NonlinearError::Profile { field: "rail", path: rp.clone(), source })?;
+                let wheel = read_profile(&wp, Some(ProfileKind::Wheel)).map_err(|source| NonlinearError::Profile {
+                    field: "wheel",
+                    path: wp.clone(),
+                    source,
+                })?;
+                let rail = read_profile(&rp, Some(ProfileKind::Rail)).map_err(|source| NonlinearError::Profile {
+                    field: "rail",
+                    path: rp.clone(),
+                    source,
+                })?;
                 // Inclination: given (rad), or automatic as in `railfmu geometry`:
                 // an inclined file (cant > 1:100) is used as it is, an upright one at 1:40.
                 let rotation = match contact.inclination {
@@ -390,7 +399,12 @@ impl NonlinearModel {
             branches: lin
                 .series
                 .iter()
-                .map(|b| Branch { row: b.row.iter().copied().collect(), curvature: b.curvature, stiffness: b.stiffness, damping: b.damping })
+                .map(|b| Branch {
+                    row: b.row.iter().copied().collect(),
+                    curvature: b.curvature,
+                    stiffness: b.stiffness,
+                    damping: b.damping,
+                })
                 .collect(),
             actuator_rows: asm.elements.iter().filter(|e| e.actuator).map(|e| e.row.clone()).collect(),
             nonlinear_suspension: asm
@@ -609,7 +623,10 @@ impl NonlinearModel {
             return Err(format!("state {i} is not finite"));
         }
         if !(input.speed > 0.0 && input.speed.is_finite()) {
-            return Err(format!("speed {} m/s: the speed must be > 0 (direction = \"reverse\" in the vehicle file runs it backwards)", input.speed));
+            return Err(format!(
+                "speed {} m/s: the speed must be > 0 (direction = \"reverse\" in the vehicle file runs it backwards)",
+                input.speed
+            ));
         }
         if !(input.mu >= 0.0 && input.mu.is_finite()) {
             return Err(format!("friction coefficient {} is not usable", input.mu));
