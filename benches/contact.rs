@@ -14,7 +14,7 @@
 //!   Shen–Hedrick–Elkins, Polach, FASTSIM on its default 30 × 30 grid and at
 //!   twice the resolution (60 × 60).
 //!
-//! Profiles are read from `../shared/data/profiles` (relative to the crate
+//! Profiles are read from `data/profiles` (relative to the crate
 //! root; `RAILFMU_DATA` overrides the data directory). Run:
 //! `cargo bench --bench contact` (`-- creep` etc. to filter).
 
@@ -32,9 +32,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 fn profile(name: &str) -> Profile {
-    let dir = std::env::var("RAILFMU_DATA")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"));
+    let dir = std::env::var("RAILFMU_DATA").map(PathBuf::from).unwrap_or_else(|_| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data"));
     read_profile(&dir.join("profiles").join(name), None).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 

@@ -72,7 +72,7 @@ fn allocations() -> u64 {
 fn coach_nonlinear() -> railfmu::vehicle::Description {
     let mut d = railfmu::vehicle::load("manchester-coach").unwrap();
     d.speed = 50.0;
-    let profiles = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/profiles");
+    let profiles = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles");
     let contact = format!(
         "\n[contact]\nmodel = \"nonlinear\"\nwheel = \"{}\"\nrail = \"{}\"\ncreep_law = \"shen-hedrick-elkins\"\n",
         profiles.join("MBench_S1002_v3.prw").display(),

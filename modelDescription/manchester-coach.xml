@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="manchester-coach" guid="{e07eeb0c-09ca-202a-fb34-7b9807cb6642}" description="Manchester benchmark vehicle 1: passenger coach, car body on two bogie frames, four wheelsets, S1002 wheels on UIC60 1:40 rails" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="manchester-coach" guid="{fff9c049-6e81-e3ab-e9ba-820e3b4f880e}" description="Manchester benchmark vehicle 1: passenger coach, car body on two bogie frames, four wheelsets, S1002 wheels on UIC60 1:40 rails" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="railfmu" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">

@@ -3,8 +3,8 @@
 
 use std::process::Command;
 
-const WHEEL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/profiles/MBench_S1002_v3.prw");
-const RAIL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/profiles/MBench_UIC60_v3.prr");
+const WHEEL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/profiles/MBench_S1002_v3.prw");
+const RAIL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/profiles/MBench_UIC60_v3.prr");
 
 fn railfmu(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_railfmu")).args(args).output().unwrap()

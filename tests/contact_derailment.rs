@@ -32,7 +32,7 @@ fn nadal_limit_follows_its_formula_and_limits() {
 fn nadal_limit_of_s1002_flange_contact_from_the_contact_search() {
     // The contact angle comes from the contact search, not a nominal value:
     // new S1002 on the benchmark UIC60 flanges at about 70°.
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/profiles");
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles");
     let setup = ContactSetup { rail_rotation: 0.0, ..ContactSetup::default() };
     let g = WheelsetGeometry::symmetric(
         &read_profile(&p.join("MBench_S1002_v3.prw"), None).unwrap(),

@@ -9,7 +9,7 @@ use railfmu::contact::table::{ContactTable, Side, TableOptions};
 use std::path::Path;
 
 fn data(name: &str) -> Profile {
-    read_profile(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/profiles").join(name), None).unwrap()
+    read_profile(&Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles").join(name), None).unwrap()
 }
 
 /// Cone of slope λ with tape circles 2e apart on flat rails whose gauge

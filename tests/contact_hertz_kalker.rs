@@ -85,9 +85,9 @@ fn hertz_rejects_non_hertzian_input_without_panicking() {
     assert!(s.m_x.is_finite() && s.m_y.is_finite() && s.m_x > s.m_y);
 }
 
-/// Reads /work/shared/data/kalker-creep-coefficients.csv: (a, b, ν, C11, C22, C23).
+/// Reads data/kalker-creep-coefficients.csv: (a, b, ν, C11, C22, C23).
 fn csv_points() -> Vec<(f64, f64, f64, [f64; 3])> {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/kalker-creep-coefficients.csv")).unwrap();
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/kalker-creep-coefficients.csv")).unwrap();
     let mut out = Vec::new();
     for line in text.lines().filter(|l| !l.starts_with('#') && !l.starts_with("case")) {
         let f: Vec<&str> = line.split(',').collect();
@@ -104,7 +104,7 @@ fn csv_points() -> Vec<(f64, f64, f64, [f64; 3])> {
 
 #[test]
 fn kalker_table_reproduces_the_csv_exactly() {
-    // Source: Kalker 1990, Table E.3, as given in the shared CSV.
+    // Source: Kalker 1990, Table E.3, as given in data/kalker-creep-coefficients.csv.
     for (a, b, nu, c) in csv_points() {
         let k = kalker::coefficients(a, b, nu).unwrap();
         assert_eq!([k.c11, k.c22, k.c23], c, "a = {a}, b = {b}, ν = {nu}");

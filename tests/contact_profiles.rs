@@ -1,5 +1,5 @@
 //! Profile readers and analytic profiles.
-//! Data: ../shared/data/profiles (see its README): the Manchester contact
+//! Data: data/profiles (see its README): the Manchester contact
 //! benchmark's S1002 and UIC60 (credited to P. Shackleton, Institute of
 //! Railway Research, Huddersfield), an upright UIC60, and a measured worn
 //! wheel and rail of a North-American heavy-haul railway (file comments:
@@ -12,7 +12,7 @@ use railfmu::contact::read::{parse_csv, read_profile};
 use std::path::{Path, PathBuf};
 
 fn data(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/profiles").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles").join(name)
 }
 
 #[test]

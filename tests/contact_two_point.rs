@@ -8,14 +8,11 @@ use railfmu::contact::table::Side;
 use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput, WheelsetOutput};
 use railfmu::vehicle::{self, Assembly, ContactSpec};
 
-const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/profiles");
+#[path = "data_common/mod.rs"]
+mod data_common;
 
 fn model() -> Option<(Assembly, NonlinearModel)> {
-    let dir = Path::new(DIR);
-    if !dir.join("MBench_S1002_v3.prw").exists() {
-        eprintln!("profiles not found in {DIR}; skipped");
-        return None;
-    }
+    let dir = &data_common::profiles_dir();
     let mut desc = vehicle::load("wickens-wheelset").unwrap();
     desc.set("ky", 0.0).unwrap();
     let asm = Assembly::new(&desc).unwrap();

@@ -1,6 +1,6 @@
 //! The measured heavy-haul worn pair against the new S1002/UIC60 pair.
 //!
-//! Data (../shared/data/README.md): `worn_high_mileage.prw` and
+//! Data (data/README.md): `worn_high_mileage.prw` and
 //! `site_b_hr.prr` are a measured worn wheel and rail of a North-American
 //! heavy-haul railway (file comments: "Courtesy of Kevin Oldknow; measured on
 //! North American heavy haul railway; smoothed lambda=2"), taken from the
@@ -40,7 +40,7 @@ use railfmu::contact::table::{ContactTable, Side, TableOptions};
 use std::path::{Path, PathBuf};
 
 fn path(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/profiles").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles").join(name)
 }
 
 fn data(name: &str) -> Profile {

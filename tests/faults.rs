@@ -344,10 +344,7 @@ fn a_failed_export_leaves_no_partial_file() {
 #[test]
 fn an_export_that_hits_a_size_limit_leaves_nothing() {
     let cli = library_path().with_file_name("railfmu");
-    if !cli.exists() {
-        eprintln!("{} not built: skipped", cli.display());
-        return;
-    }
+    assert!(cli.exists(), "{} not built: `cargo build --release` first (scripts/test.sh does)", cli.display());
     let d = scratch("fsize");
     let out = d.join("v.fmu");
     let script = format!(

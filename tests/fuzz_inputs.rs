@@ -5,7 +5,7 @@
 //!   garbage versions of the built-in TOML texts: never panics, and every
 //!   error names a field or a line;
 //! * the profile readers on mutated lines of the real profiles in
-//!   `../shared/data/profiles`: never panic;
+//!   `data/profiles`: never panic;
 //! * random FMI call sequences with random arguments through the release
 //!   cdylib: never crash, every status is OK/Warning/Discard/Error, and
 //!   fmi2FreeInstance works after any sequence.
@@ -215,7 +215,7 @@ proptest! {
 // ---------------------------------------------------------------------------
 
 fn profiles() -> Vec<(PathBuf, String)> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/profiles");
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles");
     let mut v: Vec<(PathBuf, String)> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
         .flatten()

@@ -38,7 +38,7 @@ fn crate_dir() -> PathBuf {
 }
 
 fn profile_dir() -> PathBuf {
-    crate_dir().join("../shared/data/profiles").canonicalize().expect("../shared/data/profiles")
+    crate_dir().join("data/profiles").canonicalize().expect("data/profiles (see data/README.md)")
 }
 
 fn write_zip(path: &Path, files: &[(String, Vec<u8>)]) {

@@ -160,7 +160,7 @@ fn flange_flags_are_discrete_boolean_outputs_like_the_contact_angle() {
 #[test]
 fn declared_dependencies_cover_the_measured_feedthrough() {
     use railfmu::simulation::{Simulation, VarType};
-    let profiles = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/profiles");
+    let profiles = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles");
     let mut cases = Vec::new();
     let mut coned = vehicle::load("wickens-two-axle").unwrap();
     coned.contact = Some(vehicle::ContactSpec { load_height: Some(1.8), ..vehicle::ContactSpec::coned("shen-hedrick-elkins") });

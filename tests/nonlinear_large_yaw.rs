@@ -7,7 +7,8 @@ use std::path::Path;
 use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput, WheelsetOutput};
 use railfmu::vehicle::{self, Assembly, ContactSpec};
 
-const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/profiles");
+#[path = "data_common/mod.rs"]
+mod data_common;
 
 type M3 = [[f64; 3]; 3];
 
@@ -91,12 +92,7 @@ fn kinematic_creepages(
 #[test]
 fn creepages_follow_the_rigid_body_kinematics_at_large_yaw() {
     let (v, y, yd, psi, psid) = (20.0, 2.0e-3, 0.3, 0.1, 0.4);
-    let profiles = Path::new(DIR).join("MBench_S1002_v3.prw").exists();
     for table in [false, true] {
-        if table && !profiles {
-            eprintln!("profiles not found in {DIR}; table case skipped");
-            continue;
-        }
         let desc = vehicle::load("wickens-wheelset").unwrap();
         let asm = Assembly::new(&desc).unwrap();
         let spec = if table {
@@ -109,7 +105,7 @@ fn creepages_follow_the_rigid_body_kinematics_at_large_yaw() {
         } else {
             ContactSpec { flange_clearance: 0.05, ..ContactSpec::coned("linear") }
         };
-        let m = NonlinearModel::new(&asm, &spec, Path::new(DIR)).unwrap();
+        let m = NonlinearModel::new(&asm, &spec, &data_common::profiles_dir()).unwrap();
         let n = m.n_coords();
         let mut x = vec![0.0; m.n_states()];
         let (iy, spin_dev) = (0, 0.5);
@@ -167,9 +163,6 @@ fn creepages_follow_the_rigid_body_kinematics_at_large_yaw() {
 /// force this differs from the small-angle −Σ r·Fx by the yaw term.
 #[test]
 fn spin_torque_is_conjugate_to_the_creepages_at_yaw() {
-    if !Path::new(DIR).join("MBench_S1002_v3.prw").exists() {
-        return;
-    }
     let desc = vehicle::load("wickens-wheelset").unwrap();
     let asm = Assembly::new(&desc).unwrap();
     let spec = ContactSpec {
@@ -178,7 +171,7 @@ fn spin_torque_is_conjugate_to_the_creepages_at_yaw() {
         inclination: Some(0.0),
         ..ContactSpec::coned("linear")
     };
-    let m = NonlinearModel::new(&asm, &spec, Path::new(DIR)).unwrap();
+    let m = NonlinearModel::new(&asm, &spec, &data_common::profiles_dir()).unwrap();
     let n = m.n_coords();
     let v = 20.0;
     let mut x = vec![0.0; m.n_states()];

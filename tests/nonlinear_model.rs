@@ -3,6 +3,9 @@
 //! Kalker's linear theory and the Shen–Hedrick–Elkins saturation (THEORY §6),
 //! Redtenbacher's rolling line (THEORY §5).
 
+#[path = "data_common/mod.rs"]
+mod data_common;
+
 use std::path::Path;
 
 use nalgebra::DMatrix;
@@ -367,11 +370,7 @@ fn steady_curving_matches_linear_and_redtenbacher() {
 /// a wheelset pushed by a lateral force settles at the flange.
 #[test]
 fn s1002_uic60_table_flange_contact() {
-    let dir = Path::new("/work/shared/data/profiles");
-    if !dir.join("MBench_S1002_v3.prw").exists() {
-        eprintln!("profiles not found; skipped");
-        return;
-    }
+    let dir = &data_common::profiles_dir();
     let mut desc = vehicle::load("wickens-wheelset").unwrap();
     desc.set("ky", 0.0).unwrap();
     let asm = Assembly::new(&desc).unwrap();
@@ -448,10 +447,7 @@ fn s1002_uic60_table_flange_contact() {
 /// and the oscillation is damped at this low speed.
 #[test]
 fn s1002_three_axle_free_response_runs() {
-    let dir = Path::new("/work/shared/data/profiles");
-    if !dir.join("MBench_S1002_v3.prw").exists() {
-        return;
-    }
+    let dir = &data_common::profiles_dir();
     let asm = Assembly::new(&vehicle::load("wickens-three-axle").unwrap()).unwrap();
     let m = NonlinearModel::new(&asm, &spec("polach", Some(("MBench_S1002_v3.prw", "MBench_UIC60_v3.prr"))), dir).unwrap();
     let ws = vec![WheelsetInput::default(); 3];
@@ -575,10 +571,7 @@ fn wheel_lift_is_reported_by_validity() {
 /// settles at −5.0 mm, in the two-point band of its outer wheel.
 #[test]
 fn weight_transfer_balances_with_profile_levers() {
-    let dir = Path::new("/work/shared/data/profiles");
-    if !dir.join("MBench_S1002_v3.prw").exists() {
-        return;
-    }
+    let dir = &data_common::profiles_dir();
     let (h, v, kappa) = (1.8, 20.0, 1.0 / 800.0);
     let desc = vehicle::load("wickens-two-axle").unwrap();
     let sp = ContactSpec { load_height: Some(h), ..spec("shen-hedrick-elkins", Some(("MBench_S1002_v3.prw", "MBench_UIC60_v3.prr"))) };

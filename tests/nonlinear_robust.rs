@@ -4,6 +4,9 @@
 //! Source of the allocation check: a counting global allocator in this test
 //! binary (per thread, so other tests running in parallel do not count).
 
+#[path = "data_common/mod.rs"]
+mod data_common;
+
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::path::Path;
@@ -47,8 +50,8 @@ fn models() -> Vec<(String, NonlinearModel)> {
     for law in ["linear", "shen-hedrick-elkins", "polach", "fastsim"] {
         out.push((format!("coned/{law}"), NonlinearModel::new(&asm, &spec(law, None), Path::new(".")).unwrap()));
     }
-    let dir = Path::new("/work/shared/data/profiles");
-    if dir.join("MBench_S1002_v3.prw").exists() {
+    let dir = &data_common::profiles_dir();
+    {
         let sp = spec("polach", Some(("MBench_S1002_v3.prw", "MBench_UIC60_v3.prr")));
         out.push(("S1002/polach".into(), NonlinearModel::new(&asm, &sp, dir).unwrap()));
         // Wheel loads from roll equilibrium (a wheel may lift under the fuzzed inputs).

@@ -574,7 +574,7 @@ stiffness = 1e13
 
 /// The wheel-rail numbers written in manchester-coach.toml are what the
 /// contact module computes from the benchmark's S1002 and UIC60 (1:40)
-/// profiles with the benchmark set-up (../shared/data/README.md): λ the
+/// profiles with the benchmark set-up (data/README.md): λ the
 /// EN 15302 equivalent conicity at 3 mm, δ0, r0, l at the central contact, ε
 /// the secant over ±3 mm, and Kalker's f11 … f33 with the Hertz semi-axes of
 /// the central contact under W/2 (G = 82 GPa, ν = 0.28). 1e-4 relative.
@@ -590,7 +590,7 @@ fn manchester_coach_wheel_rail_parameters_come_from_the_profiles() {
         setup::{ContactSetup, WheelSpacing},
         table::{ContactTable, TableOptions},
     };
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/profiles");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles");
     let wheel = read_profile(&dir.join("MBench_S1002_v3.prw"), Some(ProfileKind::Wheel)).unwrap();
     let rail = read_profile(&dir.join("MBench_UIC60_v3.prr"), Some(ProfileKind::Rail)).unwrap();
     let setup = ContactSetup {

@@ -6,7 +6,7 @@
 //! 1967 thesis, *On the rolling contact of two elastic bodies in the
 //! presence of dry friction*, Table 6.4; reproduced e.g. in Garg & Dukkipati,
 //! *Dynamics of Railway Vehicle Systems*, 1984, Table 5.1). C11, C22, C23 are
-//! those of /work/shared/data/kalker-creep-coefficients.csv, which are also
+//! those of data/kalker-creep-coefficients.csv, which are also
 //! the values of the table in the CONTACT program (Vollebregt & Kalker,
 //! routine `linrol`, "Table E.3 of Kalker 1990").
 //!

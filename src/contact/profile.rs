@@ -1,7 +1,7 @@
 //! Wheel and rail profiles: points in profile coordinates, analytic profiles
 //! and the smoothed, explicit curve `z(y)` used by the contact search.
 //!
-//! Profile coordinates (as in /work/shared/data/README.md and SIMPACK):
+//! Profile coordinates (as in data/README.md and SIMPACK):
 //! `y` towards the field side, `z` downwards, metres.
 //! * Wheel: origin on the tape circle, so the rolling radius is
 //!   `r = r_nominal + z`; the flange is on negative `y`.

@@ -1,5 +1,5 @@
 """The user story of issue #5: an S1002/UIC60 bogie vehicle (the Manchester
-coach, nonlinear model, profiles from ../shared/data/profiles) exported as an
+coach, nonlinear model, profiles from data/profiles) exported as an
 FMU, run through a curve and over an irregular track from fmpy, and its
 nonlinear critical speed found with one command.
 
@@ -15,7 +15,7 @@ from fmpy import simulate_fmu
 
 from conftest import ROOT, railfmu
 
-PROFILES = ROOT.parent / "shared" / "data" / "profiles"
+PROFILES = ROOT / "data" / "profiles"
 WHEEL = PROFILES / "MBench_S1002_v3.prw"
 RAIL = PROFILES / "MBench_UIC60_v3.prr"
 G = 9.81

@@ -16,7 +16,7 @@ from fmpy import read_model_description, simulate_fmu
 
 from conftest import ROOT, railfmu
 
-PROFILES = ROOT.parent / "shared" / "data" / "profiles"
+PROFILES = ROOT / "data" / "profiles"
 G = 9.81
 V, RADIUS, CANT = 30.0, 1000.0, 0.04  # m/s, m, rad
 TANGENT, TRANSITION = 100.0, 100.0  # m
