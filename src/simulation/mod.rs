@@ -20,7 +20,7 @@ pub mod variables;
 pub use state::{SimState, StateError};
 pub use variables::{Causality, Role, VarType, Variability, Variable};
 
-use crate::contact::derailment::{nadal_limit, prudhomme_limit};
+use crate::contact::derailment::prudhomme_limit;
 use crate::dynamics::LinearModel;
 use crate::dynamics::integrate::{Dopri5, IntegrationError, Tolerance};
 use crate::dynamics::linear::GRAVITY;
@@ -923,10 +923,7 @@ impl Simulation {
         let (kappa, _) = self.linear_track(self.state.distance);
         let nonlinear = self.nonlinear.is_some();
         // The linearised geometry's flange is a spring: Nadal uses its flange angle.
-        let flange_angle = match (&self.nonlinear, &self.desc.contact) {
-            (Some(nl), Some(c)) if nl.table().is_none() => Some(c.flange_angle),
-            _ => None,
-        };
+        let flange_angle = self.nonlinear.as_ref().and_then(|nl| nl.nadal_flange_angle());
         let x = &self.state.x;
         let y0 = &self.work.y0;
         let mu = self.input_at(self.idx.mu);
@@ -943,15 +940,12 @@ impl Simulation {
                 Role::Wheel(k, right, q) => {
                     let o = &self.nl_out[k];
                     let w = if right { &o.right } else { &o.left };
-                    let yq = if w.q > 0.0 { w.y / w.q } else { 0.0 };
                     *val = match q {
                         WheelQuantity::Normal => w.normal,
                         WheelQuantity::Q => w.q,
                         WheelQuantity::Y => w.y,
-                        WheelQuantity::YQ => yq,
-                        WheelQuantity::NadalMargin => {
-                            nadal_limit(if w.flange { flange_angle.unwrap_or(w.delta) } else { w.delta }, mu) - yq
-                        }
+                        WheelQuantity::YQ => w.y_over_q(),
+                        WheelQuantity::NadalMargin => w.nadal_margin(mu, flange_angle),
                         WheelQuantity::XiX => w.xi_x,
                         WheelQuantity::XiY => w.xi_y,
                         WheelQuantity::Spin => w.spin,
@@ -959,8 +953,7 @@ impl Simulation {
                         WheelQuantity::Utilisation => w.utilisation,
                         WheelQuantity::Delta => w.delta,
                         WheelQuantity::Power => w.power,
-                        // (the model's creepages use V ≥ MIN_SPEED)
-                        WheelQuantity::TGamma => w.power / speed.max(crate::dynamics::nonlinear::MIN_SPEED),
+                        WheelQuantity::TGamma => w.t_gamma(speed),
                         WheelQuantity::FlangeQ => w.flange_load,
                         WheelQuantity::Flange => f64::from(u8::from(w.flange)),
                     };

@@ -138,6 +138,28 @@ pub struct WheelOutput {
     pub flange_load: f64,
 }
 
+impl WheelOutput {
+    /// Y/Q, 0 for a wheel that carries no load.
+    pub fn y_over_q(&self) -> f64 {
+        if self.q > 0.0 { self.y / self.q } else { 0.0 }
+    }
+
+    /// Nadal's margin `(tan δ − μ)/(1 + μ tan δ) − Y/Q` (positive: safe):
+    /// δ is the steepest loaded point's contact angle, or `flange_angle`
+    /// when given and the wheel is in flange contact (the linearised
+    /// geometry's flange spring, see [`NonlinearModel::nadal_flange_angle`]).
+    pub fn nadal_margin(&self, mu: f64, flange_angle: Option<f64>) -> f64 {
+        let delta = if self.flange { flange_angle.unwrap_or(self.delta) } else { self.delta };
+        crate::contact::derailment::nadal_limit(delta, mu) - self.y_over_q()
+    }
+
+    /// Wear number Tγ = −(Fx·ξx + Fy·ξy), N: the creep power per metre
+    /// rolled (`power / V`, with V ≥ [`MIN_SPEED`] as in the creepages).
+    pub fn t_gamma(&self, speed: f64) -> f64 {
+        self.power / speed.max(MIN_SPEED)
+    }
+}
+
 /// Quantities of one wheelset.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct WheelsetOutput {
@@ -228,6 +250,8 @@ pub struct NonlinearModel {
     load_height: Option<f64>,
     /// Kalker's coefficients at the model's Poisson's ratio.
     kalker: kalker::KalkerAtPoisson,
+    /// Flange angle of the linearised geometry's flange spring in Nadal's check.
+    flange_angle: f64,
 }
 
 /// Contact functions of one wheel.
@@ -427,6 +451,7 @@ impl NonlinearModel {
             e_star: hertz::contact_modulus_from_shear(g, nu),
             load_height: contact.load_height,
             kalker: kalker::KalkerAtPoisson::new(nu).map_err(|e| field("contact.poisson", e.to_string()))?,
+            flange_angle: contact.flange_angle,
         })
     }
 
@@ -448,6 +473,17 @@ impl NonlinearModel {
     /// Reference radius of wheelset k's spin deviation (Ω = V/r_ref + s), m.
     pub fn reference_radius(&self, k: usize) -> f64 {
         self.ws[k].r_ref
+    }
+
+    /// The contact angle Nadal's check uses while a wheel is in flange
+    /// contact: `contact.flange_angle` for the linearised geometry (its
+    /// flange spring has no angle of its own), None with profiles (the
+    /// table's angle counts).
+    pub fn nadal_flange_angle(&self) -> Option<f64> {
+        match self.geometry {
+            Geometry::Linearised(_) => Some(self.flange_angle),
+            Geometry::Table(_) => None,
+        }
     }
 
     /// The shared contact table, when built from profiles.
