@@ -336,12 +336,21 @@ pub struct ContactSpec {
     /// Rail profile file (.prr, .ban, .csv); required with `wheel`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail: Option<String>,
-    /// Track gauge, m.
+    /// Track gauge, m, measured `gauge_depth` below the rail tops.
     #[serde(default = "d_gauge")]
     pub gauge: f64,
-    /// Back-to-back distance of the wheels, m.
+    /// Depth below the rail top at which the gauge is measured, m.
+    #[serde(default = "d_gauge_depth")]
+    pub gauge_depth: f64,
+    /// Back-to-back distance of the wheels (between the flange backs), m.
     #[serde(default = "d_b2b")]
     pub back_to_back: f64,
+    /// Lateral coordinate of the flange back in the wheel profile file, m
+    /// (profile coordinates: origin on the tape circle, flange towards
+    /// negative y; −0.070 for S1002 in the SIMPACK convention). With
+    /// `back_to_back` it places the wheels on the axle.
+    #[serde(default = "d_flange_back")]
+    pub flange_back: f64,
     /// Rail inclination applied to the rail profile, rad; absent: automatic
     /// (an upright profile is inclined 1:40, an inclined one used as it is).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -368,6 +377,14 @@ pub struct ContactSpec {
     /// Nadal's limit while the flange spring is in contact (70° by default).
     #[serde(default = "d_flange_angle")]
     pub flange_angle: f64,
+    /// Half range of the contact table built from the profiles, m: the
+    /// lateral displacement of a wheelset from the rails' centre that the
+    /// nonlinear model can follow (beyond it the model reports derailment).
+    #[serde(default = "d_table_ymax")]
+    pub table_ymax: f64,
+    /// Grid step of the contact table, m.
+    #[serde(default = "d_table_step")]
+    pub table_step: f64,
     /// Height above the rail top of the centre of mass of what each wheelset
     /// carries (its share of bogie and car body), m. Given, the wheel loads
     /// follow from the wheelset's quasi-static roll equilibrium (weight
@@ -377,6 +394,38 @@ pub struct ContactSpec {
 }
 
 impl ContactSpec {
+    /// The rail rotation the profiles are placed with: `inclination` when
+    /// given, else automatic — a rail file that is already inclined (cant
+    /// above 1:100) is used as it is, an upright one is laid at 1:40.
+    pub fn rail_rotation(&self, rail: &crate::contact::profile::Profile) -> f64 {
+        match self.inclination {
+            Some(i) => i,
+            None => match rail.estimate_cant() {
+                Some(c) if c.abs() > 0.01 => 0.0,
+                _ => (1.0f64 / 40.0).atan(),
+            },
+        }
+    }
+
+    /// The placement of wheel and rail profiles this table describes, for
+    /// wheels of tape-circle radius `nominal_radius` (m) and the rail rotated
+    /// by `rail_rotation` (rad, see [`ContactSpec::rail_rotation`]).
+    pub fn contact_setup(&self, nominal_radius: f64, rail_rotation: f64) -> crate::contact::setup::ContactSetup {
+        crate::contact::setup::ContactSetup {
+            gauge: self.gauge,
+            gauge_depth: self.gauge_depth,
+            rail_rotation,
+            wheel_spacing: crate::contact::setup::WheelSpacing::BackToBack { distance: self.back_to_back, flange_back_y: self.flange_back },
+            nominal_radius,
+            ..crate::contact::setup::ContactSetup::default()
+        }
+    }
+
+    /// The grid of the contact table (`table_ymax`, `table_step`).
+    pub fn table_options(&self) -> crate::contact::table::TableOptions {
+        crate::contact::table::TableOptions { ymax: self.table_ymax, step: self.table_step }
+    }
+
     /// The `[contact]` table with every default and `model = "nonlinear"`:
     /// the wheelsets' linearised (coned) geometry with a flange spring, the
     /// given creep law. Change fields for a variant:
@@ -391,7 +440,9 @@ impl ContactSpec {
             wheel: None,
             rail: None,
             gauge: d_gauge(),
+            gauge_depth: d_gauge_depth(),
             back_to_back: d_b2b(),
+            flange_back: d_flange_back(),
             inclination: None,
             creep_law: creep_law.to_string(),
             mu: d_mu(),
@@ -400,6 +451,8 @@ impl ContactSpec {
             flange_clearance: d_clearance(),
             flange_stiffness: d_flange_k(),
             flange_angle: d_flange_angle(),
+            table_ymax: d_table_ymax(),
+            table_step: d_table_step(),
             load_height: None,
         }
     }
@@ -408,8 +461,20 @@ impl ContactSpec {
 fn d_gauge() -> f64 {
     1.435
 }
+fn d_gauge_depth() -> f64 {
+    0.014
+}
 fn d_b2b() -> f64 {
     1.360
+}
+fn d_flange_back() -> f64 {
+    -0.070
+}
+fn d_table_ymax() -> f64 {
+    0.012
+}
+fn d_table_step() -> f64 {
+    5e-5
 }
 fn d_law() -> String {
     "shen-hedrick-elkins".into()

@@ -77,12 +77,16 @@
 //!   k·e + c·ė (the linear model uses the tables' slopes at zero and no stops). The suspension's curvature
 //!   and the bodies' centripetal/cant forcing use the mean of the wheelsets'
 //!   κ and cant; each wheelset gets its own.
-//! * Profiles: one [`ContactTable`](crate::contact::table::ContactTable)
-//!   (±12 mm, 0.05 mm step) shared by all wheelsets through an `Arc`, wheel
-//!   spacing from `back_to_back` with the flange back 70 mm from the tape
-//!   circle, nominal radius 0.46 m, inclination as given or automatic (an
-//!   inclined rail file is used as it is, an upright one at 1:40). The
-//!   wheelsets' f11…f33 are then unused: the patch comes from Hertz at N_j.
+//! * Profiles: a [`ContactTable`](crate::contact::table::ContactTable) per
+//!   wheelset (wheelsets of equal `r0` share one through an `Arc`), on the
+//!   grid `contact.table_ymax`, `table_step`, with everything placed as the
+//!   `[contact]` table says: gauge at `gauge_depth`, the wheels by
+//!   `back_to_back` and the profile's `flange_back`, the rail by
+//!   `inclination` (or automatic: an inclined rail file is used as it is, an
+//!   upright one at 1:40). The wheelset's `r0` is its rolling radius in the
+//!   central position: the tape-circle radius is chosen so that the table's
+//!   central radius equals it. The wheelsets' λ, δ0, ε and f11…f33 are then
+//!   unused: the geometry comes from the profiles, the patch from Hertz at N_j.
 //! * Two-point contact (profiles): each wheel has the table's two candidate
 //!   points, tread and flange side, with their vertical gaps (0 at the rigid
 //!   contact). The wheel load Q is shared by their Hertzian compliance: a

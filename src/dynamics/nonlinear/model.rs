@@ -6,13 +6,13 @@ use std::sync::Arc;
 
 use crate::contact::creep::{CreepInput, CreepLaw};
 use crate::contact::derailment::FlangeSpring;
+use crate::contact::error::GeometryError;
 use crate::contact::geometry::WheelsetGeometry;
 use crate::contact::hertz;
 use crate::contact::kalker::{self, ContactPatch, CreepCoefficients};
 use crate::contact::profile::ProfileKind;
 use crate::contact::read::read_profile;
-use crate::contact::setup::{ContactSetup, WheelSpacing};
-use crate::contact::table::{ContactPoint, ContactTable, PointPair, TableOptions};
+use crate::contact::table::{ContactPoint, ContactTable, PointPair};
 use crate::dynamics::linear::{GRAVITY, LinearModel};
 use crate::vehicle::{Assembly, ContactSpec, NonlinearElement};
 
@@ -20,10 +20,6 @@ use crate::vehicle::{Assembly, ContactSpec, NonlinearElement};
 pub const MAX_COORDS: usize = 128;
 /// Contact angle above which a loaded contact point is a flange contact (table), rad.
 pub const FLANGE_ANGLE: f64 = std::f64::consts::FRAC_PI_4;
-/// Half range of the contact table built from profiles, m.
-pub const TABLE_YMAX: f64 = 0.012;
-/// Grid step of the contact table, m.
-pub const TABLE_STEP: f64 = 5e-5;
 /// Largest wheelset yaw angle the model accepts, rad (the contact points
 /// stay on the wheels' lower halves well beyond it).
 pub const MAX_YAW: f64 = 0.3;
@@ -177,8 +173,9 @@ pub struct WheelsetOutput {
 /// Contact geometry source.
 #[derive(Debug, Clone)]
 enum Geometry {
-    /// Profiles: one table shared by all wheelsets.
-    Table(Arc<ContactTable>),
+    /// Profiles: the contact table of each wheelset (in assembly order;
+    /// wheelsets of equal radius share one).
+    Table(Vec<Arc<ContactTable>>),
     /// Linearised (coned) geometry from each wheelset's r0, λ, δ0, ε, and a flange spring.
     Linearised(FlangeSpring),
 }
@@ -320,40 +317,7 @@ impl NonlinearModel {
             ));
         }
         let geometry = match (&contact.wheel, &contact.rail) {
-            (Some(w), Some(r)) => {
-                let wp = base_dir.join(w);
-                let rp = base_dir.join(r);
-                let wheel = read_profile(&wp, Some(ProfileKind::Wheel)).map_err(|source| NonlinearError::Profile {
-                    field: "wheel",
-                    path: wp.clone(),
-                    source,
-                })?;
-                let rail = read_profile(&rp, Some(ProfileKind::Rail)).map_err(|source| NonlinearError::Profile {
-                    field: "rail",
-                    path: rp.clone(),
-                    source,
-                })?;
-                // Inclination: given (rad), or automatic as in `railfmu geometry`:
-                // an inclined file (cant > 1:100) is used as it is, an upright one at 1:40.
-                let rotation = match contact.inclination {
-                    Some(i) => i,
-                    None => match rail.estimate_cant() {
-                        Some(c) if c.abs() > 0.01 => 0.0,
-                        _ => (1.0f64 / 40.0).atan(),
-                    },
-                };
-                let setup = ContactSetup {
-                    gauge: contact.gauge,
-                    rail_rotation: rotation,
-                    wheel_spacing: WheelSpacing::BackToBack { distance: contact.back_to_back, flange_back_y: -0.070 },
-                    nominal_radius: 0.46,
-                    ..ContactSetup::default()
-                };
-                let geo_err = |source| NonlinearError::Geometry { wheel: wp.display().to_string(), rail: rp.display().to_string(), source };
-                let geo = WheelsetGeometry::symmetric(&wheel, &rail, &setup).map_err(geo_err)?;
-                let table = ContactTable::build(&geo, &TableOptions { ymax: TABLE_YMAX, step: TABLE_STEP }).map_err(geo_err)?;
-                Geometry::Table(Arc::new(table))
-            }
+            (Some(w), Some(r)) => Geometry::Table(profile_tables(asm, contact, &base_dir.join(w), &base_dir.join(r))?),
             (None, None) => {
                 if !(contact.flange_clearance > 0.0 && contact.flange_stiffness >= 0.0) {
                     return Err(field("contact.flange_clearance", "needs flange_clearance > 0 and flange_stiffness >= 0"));
@@ -362,9 +326,9 @@ impl NonlinearModel {
             }
             _ => return Err(field("contact.wheel", "give both wheel and rail profiles, or neither (linearised geometry)")),
         };
-        let r_table = match &geometry {
+        let r_table = |k: usize| match &geometry {
             Geometry::Table(t) => {
-                let s = t.eval(0.0);
+                let s = t[k].eval(0.0);
                 Some(0.5 * (s.row.r_left + s.row.r_right))
             }
             Geometry::Linearised(_) => None,
@@ -393,7 +357,7 @@ impl NonlinearModel {
                 roll_per_y: w.roll_per_y(),
                 axle_load: w.axle_load,
                 independent: w.independent_wheels,
-                r_ref: r_table.unwrap_or(w.r0),
+                r_ref: r_table(i).unwrap_or(w.r0),
                 patch,
             });
         }
@@ -486,10 +450,15 @@ impl NonlinearModel {
         }
     }
 
-    /// The shared contact table, when built from profiles.
+    /// The leading wheelset's contact table, when built from profiles.
     pub fn table(&self) -> Option<&Arc<ContactTable>> {
+        self.table_of(0)
+    }
+
+    /// Wheelset k's contact table, when built from profiles.
+    pub fn table_of(&self, k: usize) -> Option<&Arc<ContactTable>> {
         match &self.geometry {
-            Geometry::Table(t) => Some(t),
+            Geometry::Table(t) => t.get(k),
             Geometry::Linearised(_) => None,
         }
     }
@@ -680,7 +649,7 @@ impl NonlinearModel {
                     "wheelset {}: |y − y0| = {:.2} mm beyond the contact table (±{:.1} mm): derailed or flange climbing",
                     k + 1,
                     (x[self.ws[k].iy] - wi.y0).abs() * 1e3,
-                    TABLE_YMAX * 1e3
+                    self.table_of(k).map_or(0.0, |t| t.ymax()) * 1e3
                 ));
             }
             for (side, w) in [("left", &c.out.left), ("right", &c.out.right)] {
@@ -701,7 +670,7 @@ impl NonlinearModel {
     /// slope dφ/dy, whether y_rel lies inside the table, and the lever arms
     /// of the wheel loads (the rigid contacts' lateral positions, continuous
     /// in y_rel).
-    fn wheels(&self, w: &Ws, y_rel: f64) -> ([WheelPoints; 2], f64, bool, (f64, f64)) {
+    fn wheels(&self, k: usize, w: &Ws, y_rel: f64) -> ([WheelPoints; 2], f64, bool, (f64, f64)) {
         match &self.geometry {
             Geometry::Linearised(spring) => {
                 let mut out = [WheelPoints::default(); 2];
@@ -721,7 +690,8 @@ impl NonlinearModel {
                 }
                 (out, w.roll_per_y, true, (w.l, w.l))
             }
-            Geometry::Table(t) => {
+            Geometry::Table(tables) => {
+                let t = &tables[k];
                 let s = t.eval(y_rel);
                 let pts = t.eval_points(y_rel);
                 let mk = |p: &ContactPoint| Wheel {
@@ -819,7 +789,7 @@ impl NonlinearModel {
         let mu = if input.mu.is_finite() { input.mu.max(0.0) } else { 0.0 };
         let omega = v / w.r_ref + s;
         let y_rel = y - wi.y0;
-        let (wheels, roll_slope, in_range, (l_left, l_right)) = self.wheels(w, y_rel);
+        let (wheels, roll_slope, in_range, (l_left, l_right)) = self.wheels(k, w, y_rel);
         // Vertical and roll equilibrium: Q_L + Q_R = W, l_L·Q_L − l_R·Q_R = roll.
         let span = l_left + l_right;
         let loads = if self.load_height.is_some() && span > 0.0 {
@@ -940,6 +910,69 @@ impl NonlinearModel {
         c.out.omega = omega;
         c
     }
+}
+
+/// The contact tables of the wheelsets of `asm` on the profiles `wheel_path`
+/// and `rail_path`, placed as `contact` says. A wheelset's `r0` is its
+/// rolling radius in the central position (Wickens' r0), so the wheels'
+/// tape-circle radius is chosen to give exactly that: the central contact
+/// lies a fixed height above or below the tape circle whatever the radius
+/// (the cross-section geometry does not depend on it), which one solve at
+/// y = 0 measures. Wheelsets of equal r0 share one table.
+fn profile_tables(
+    asm: &Assembly,
+    contact: &ContactSpec,
+    wheel_path: &Path,
+    rail_path: &Path,
+) -> Result<Vec<Arc<ContactTable>>, NonlinearError> {
+    let wheel = read_profile(wheel_path, Some(ProfileKind::Wheel)).map_err(|source| NonlinearError::Profile {
+        field: "wheel",
+        path: wheel_path.to_path_buf(),
+        source,
+    })?;
+    let rail = read_profile(rail_path, Some(ProfileKind::Rail)).map_err(|source| NonlinearError::Profile {
+        field: "rail",
+        path: rail_path.to_path_buf(),
+        source,
+    })?;
+    let rotation = contact.rail_rotation(&rail);
+    let geo_err =
+        |source| NonlinearError::Geometry { wheel: wheel_path.display().to_string(), rail: rail_path.display().to_string(), source };
+    // A set-up or grid number out of range names the [contact] field (or the wheelset's r0).
+    let named = |source: GeometryError, radius_field: &str| match source {
+        GeometryError::InvalidParameter { name, value, allowed } => {
+            let f = match name {
+                "gauge" => "contact.gauge".to_string(),
+                "gauge_depth" => "contact.gauge_depth".to_string(),
+                "rail_rotation" => "contact.inclination".to_string(),
+                "nominal_radius" => radius_field.to_string(),
+                "wheel spacing" => "contact.back_to_back, contact.flange_back".to_string(),
+                "ymax" => "contact.table_ymax".to_string(),
+                "step" => "contact.table_step".to_string(),
+                other => format!("contact ({other})"),
+            };
+            field(f, format!("{value}: allowed {allowed}"))
+        }
+        other => geo_err(other),
+    };
+    let mut built: Vec<(f64, Arc<ContactTable>)> = Vec::new();
+    let mut out = Vec::with_capacity(asm.wheelsets.len());
+    for (i, w) in asm.wheelsets.iter().enumerate() {
+        if let Some((_, t)) = built.iter().find(|(r, _)| *r == w.r0) {
+            out.push(t.clone());
+            continue;
+        }
+        let radius_field = format!("wheelset[{i}] '{}'.r0", w.name);
+        let trial = contact.contact_setup(w.r0, rotation);
+        let central = WheelsetGeometry::symmetric(&wheel, &rail, &trial).and_then(|g| g.solve(0.0)).map_err(|e| named(e, &radius_field))?;
+        let above_tape = 0.5 * (central.left.rolling_radius + central.right.rolling_radius) - w.r0;
+        let setup = contact.contact_setup(w.r0 - above_tape, rotation);
+        let geo = WheelsetGeometry::symmetric(&wheel, &rail, &setup).map_err(|e| named(e, &radius_field))?;
+        let table = Arc::new(ContactTable::build(&geo, &contact.table_options()).map_err(|e| named(e, &radius_field))?);
+        built.push((w.r0, table.clone()));
+        out.push(table);
+    }
+    Ok(out)
 }
 
 /// A fixed patch whose linear law gives exactly f11, f22, f23, f33: a
