@@ -58,9 +58,9 @@ pub fn modes(model: &LinearModel, v: f64, pairs_once: bool) -> Vec<Mode> {
         .collect()
 }
 
-/// Eigenvector by inverse iteration on (S − λI), with λ shifted by a tiny
+/// Eigenvector of `s` for its eigenvalue `lambda` by inverse iteration on (S − λI), with λ shifted by a tiny
 /// amount so that the matrix is invertible.
-fn eigenvector(s: &DMatrix<Complex<f64>>, lambda: Complex<f64>) -> DVector<Complex<f64>> {
+pub fn eigenvector(s: &DMatrix<Complex<f64>>, lambda: Complex<f64>) -> DVector<Complex<f64>> {
     let n = s.nrows();
     let shift = lambda + Complex::new(1e-9, 1e-9) * (1.0 + lambda.norm());
     let m = s - DMatrix::<Complex<f64>>::identity(n, n) * shift;

@@ -72,11 +72,18 @@ def test_coach_runs_over_an_irregular_track(export):
 
 def test_nonlinear_critical_speed_with_one_command():
     out = railfmu("hunting", "manchester-coach", "--wheel", WHEEL, "--rail", RAIL,
-                  "--from", "40", "--to", "100", "--step", "20", "--json")
+                  "--from", "48", "--to", "64", "--step", "8", "--pattern", "leading", "--json")
     d = json.loads(out)
     vb, vnc = d["linear_critical_speed"], d["nonlinear_critical_speed"]
-    # S1002/UIC60 1:40: limit cycles survive well below the linear V_B
-    # (measured 55.1 m/s against 76.5 m/s with a 2 m/s continuation from 120 m/s)
+    # Regression value: 55.1 m/s measured with a 4 m/s continuation from 120 m/s over every
+    # pattern (one branch); the profile model linearised about its equilibrium gives V_B 84.8 m/s.
     assert vnc is not None and 30.0 < vnc < vb, (vnc, vb)
-    top = max(d["branch"], key=lambda b: b["speed"])
-    assert top["speed"] == 100.0 and not top["decayed"] and 2e-3 < top["amplitude"] < 12e-3, top
+    assert abs(vnc - 55.1) < 1.0, vnc
+    assert abs(vb - 84.8) < 0.1, vb
+    crit = d["branches"][d["critical_branch"] - 1]
+    assert crit["hunting"], crit
+    # a cycle exists at every speed of the grid above the fold, none below it
+    alive = [p for p in crit["points"] if p["outcome"] == "settled"]
+    assert alive and min(p["speed"] for p in alive) >= vnc - 1.0, crit["points"]
+    top = max(crit["points"], key=lambda p: p["speed"])
+    assert top["speed"] == 64.0 and 1e-3 < top["amplitude"] < 12e-3, top  # measured 1.85 mm

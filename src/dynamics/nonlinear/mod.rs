@@ -131,6 +131,7 @@
 //! # Ok(()) }
 //! ```
 
+pub mod linearise;
 mod model;
 
 pub use model::{Inputs, MAX_YAW, MIN_SPEED, NonlinearError, NonlinearModel, WheelOutput, WheelsetInput, WheelsetOutput};

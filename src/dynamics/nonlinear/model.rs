@@ -429,6 +429,11 @@ impl NonlinearModel {
         self.n
     }
 
+    /// Number of wheelsets.
+    pub fn wheelset_count(&self) -> usize {
+        self.ws.len()
+    }
+
     /// Index of wheelset k's spin-deviation state.
     pub fn spin_index(&self, k: usize) -> usize {
         2 * self.n + self.branches.len() + k
@@ -447,6 +452,21 @@ impl NonlinearModel {
         match self.geometry {
             Geometry::Linearised(_) => Some(self.flange_angle),
             Geometry::Table(_) => None,
+        }
+    }
+
+    /// The lateral displacement from the centre at which wheelset k's wheel
+    /// reaches its flange, m: the flange spring's clearance of the
+    /// linearised geometry, or with profiles the smallest y > 0 at which the
+    /// left wheel's rigid contact is steeper than [`FLANGE_ANGLE`] (the
+    /// table's half range if it never is).
+    pub fn flangeway_clearance(&self, k: usize) -> f64 {
+        match &self.geometry {
+            Geometry::Linearised(spring) => spring.clearance,
+            Geometry::Table(t) => {
+                let t = &t[k.min(t.len() - 1)];
+                t.rows.iter().find(|r| r.y > 0.0 && r.delta_left > FLANGE_ANGLE).map_or(t.ymax(), |r| r.y)
+            }
         }
     }
 
