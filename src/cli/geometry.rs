@@ -9,6 +9,13 @@
 //! inclined by more than 1:100 (such as the Manchester benchmark's
 //! `MBench_UIC60_v3.prr`, about 1:41) is used as it is; an upright file is
 //! inclined 1:40. Pass `--inclination 0` to use any file exactly as given.
+//!
+//! `--table-out FILE.csv` also writes the contact-function table on the
+//! command's grid as a table file ([`railfmu::contact::table_file`]) with
+//! the profiles' hashes and every setting as its provenance. With
+//! `--ymax 0.012 --step 0.00005` (the nonlinear model's grid) and the
+//! vehicle file's `[contact]` gauge, back-to-back distance and inclination
+//! it is bit for bit the table the nonlinear model builds from the profiles.
 
 use super::CliResult;
 use railfmu::contact::geometry::WheelsetGeometry;
@@ -17,6 +24,7 @@ use railfmu::contact::read::read_profile;
 use railfmu::contact::report::GeometryReport;
 use railfmu::contact::setup::{ContactSetup, WheelSpacing};
 use railfmu::contact::table::{ContactTable, Side, TableOptions};
+use railfmu::contact::table_file::{self, Provenance};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `railfmu geometry`.
@@ -69,6 +77,11 @@ pub struct Args {
     /// Write a plot: Δr(y), contact angles and contact points on both profiles (.png or .svg).
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// Write the contact-function table (every row of the --ymax/--step grid, both candidate points
+    /// per wheel, SI units) as a railfmu contact-table CSV file with the profiles' SHA-256 and every setting.
+    /// The nonlinear model builds its table with --ymax 0.012 --step 0.00005.
+    #[arg(long, value_name = "FILE.csv")]
+    pub table_out: Option<PathBuf>,
 }
 
 /// How the rail inclination was chosen.
@@ -111,6 +124,9 @@ pub fn run(args: &Args) -> CliResult {
     if let Some(path) = &args.plot {
         super::geometry::plot::write(path, &geometry, &table, &report)?;
     }
+    if let Some(path) = &args.table_out {
+        write_table(args, path, &setup, &options, &table)?;
+    }
     if args.json {
         let out = serde_json::json!({
             "wheel": args.wheel.display().to_string(),
@@ -132,6 +148,28 @@ pub fn run(args: &Args) -> CliResult {
     }
     Ok(())
 }
+
+/// Writes the table with its provenance: the profile files' names and
+/// hashes (of the bytes read now) and the set-up and grid used.
+fn write_table(args: &Args, path: &Path, setup: &ContactSetup, options: &TableOptions, table: &ContactTable) -> CliResult {
+    let bytes = |p: &Path, option: &str| std::fs::read(p).map_err(|e| format!("{option} {}: {e}", p.display()));
+    let (wheel, rail) = (bytes(&args.wheel, "--wheel")?, bytes(&args.rail, "--rail")?);
+    let provenance = Provenance::new(&args.wheel, &wheel, &args.rail, &rail, setup, options);
+    table_file::write_path(path, table, Some(&provenance)).map_err(|e| format!("--table-out: {e}"))?;
+    eprintln!("wrote {} ({} rows, fingerprint {})", path.display(), table.rows.len(), table_file::fingerprint(table));
+    if *options != MODEL_GRID {
+        eprintln!(
+            "note: the nonlinear model builds its table from profiles with --ymax {} --step {}; this one is ±{} m in steps of {} m",
+            MODEL_GRID.ymax, MODEL_GRID.step, options.ymax, options.step
+        );
+    }
+    Ok(())
+}
+
+/// The grid of the table the nonlinear model builds from profiles
+/// (`TABLE_YMAX`, `TABLE_STEP` of `dynamics::nonlinear`; the test
+/// `contact_table_file` checks that the two agree).
+const MODEL_GRID: TableOptions = TableOptions { ymax: 0.012, step: 5e-5 };
 
 fn check_positive(name: &str, v: f64) -> Result<(), String> {
     if v.is_finite() && v > 0.0 { Ok(()) } else { Err(format!("{name} {v}: must be a positive number (m)")) }

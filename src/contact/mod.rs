@@ -86,3 +86,4 @@ pub mod report;
 pub mod setup;
 pub mod spline;
 pub mod table;
+pub mod table_file;

@@ -18,7 +18,7 @@
 //! [`ContactTable::eval_points`] interpolates them; the nonlinear model
 //! shares the wheel load between the two by their Hertzian compliance.
 
-use super::error::GeometryError;
+use super::error::{GeometryError, HertzError};
 use super::geometry::{SECONDARY_MAX_GAP, SECONDARY_SEPARATION, SecondaryContact, WheelContact, WheelsetContact, WheelsetGeometry};
 use super::hertz::HertzShape;
 use rayon::prelude::*;
@@ -85,8 +85,25 @@ pub struct ContactPoint {
     pub axle_y: f64,
     /// Position on the wheel profile, m (the flange lies on negative y).
     pub wheel_y: f64,
-    /// Hertz shape of the contact.
+    /// Contact angle to the axle, rad (for the Hertz shape).
+    pub delta_wheel: f64,
+    /// Wheel transverse curvature at the point, 1/m (convex positive).
+    pub curvature_wheel: f64,
+    /// Rail transverse curvature at the point, 1/m (convex positive).
+    pub curvature_rail: f64,
+    /// Hertz shape of the contact, from `r`, `delta_wheel` and the
+    /// curvatures ([`ContactPoint::with_hertz`]).
     pub hertz: HertzShape,
+}
+
+impl ContactPoint {
+    /// The point with its Hertz shape computed from its radius, wheel contact
+    /// angle and curvatures ([`hertz_shape`]); `fallback` (the rigid
+    /// contact's shape) where Hertz theory does not apply.
+    pub fn with_hertz(self, fallback: HertzShape) -> Self {
+        let hertz = hertz_shape(self.r, self.delta_wheel, self.curvature_wheel, self.curvature_rail).unwrap_or(fallback);
+        Self { hertz, ..self }
+    }
 }
 
 /// Both candidate points of one wheel: `tread` lies farther from the flange
@@ -140,6 +157,24 @@ pub struct TableOptions {
     pub step: f64,
 }
 
+impl TableOptions {
+    /// Checks the range and the number of steps.
+    pub fn validate(&self) -> Result<(), GeometryError> {
+        let TableOptions { ymax, step } = *self;
+        if !(ymax > 0.0 && ymax < 0.1) {
+            return Err(GeometryError::InvalidParameter { name: "ymax", value: ymax, allowed: "0 < ymax < 0.1 m" });
+        }
+        if !(step > 0.0 && step <= ymax && ymax / step <= MAX_HALF_STEPS as f64) {
+            return Err(GeometryError::InvalidParameter { name: "step", value: step, allowed: "0 < step ≤ ymax, at most 20000 steps" });
+        }
+        Ok(())
+    }
+}
+
+/// Largest number of grid steps on each side of y = 0 (a table has at most
+/// `2·MAX_HALF_STEPS + 1` rows).
+pub const MAX_HALF_STEPS: usize = 20_000;
+
 impl Default for TableOptions {
     /// ±10 mm in steps of 0.05 mm.
     fn default() -> Self {
@@ -186,13 +221,8 @@ const JUMP_MIN: f64 = 5e-4;
 impl ContactTable {
     /// Solves the contact on the grid (in parallel) and locates the jumps.
     pub fn build(geometry: &WheelsetGeometry, options: &TableOptions) -> Result<Self, GeometryError> {
+        options.validate()?;
         let TableOptions { ymax, step } = *options;
-        if !(ymax > 0.0 && ymax < 0.1) {
-            return Err(GeometryError::InvalidParameter { name: "ymax", value: ymax, allowed: "0 < ymax < 0.1 m" });
-        }
-        if !(step > 0.0 && step <= ymax && ymax / step <= 20_000.0) {
-            return Err(GeometryError::InvalidParameter { name: "step", value: step, allowed: "0 < step ≤ ymax, at most 20000 steps" });
-        }
         let half = (ymax / step).round().max(1.0) as usize;
         let step = ymax / half as f64;
         let ys: Vec<f64> = (0..=2 * half).map(|i| (i as f64 - half as f64) * step).collect();
@@ -263,14 +293,11 @@ impl ContactTable {
         let n = self.points.len();
         if n < 2 {
             let r = self.eval(y).row;
-            let one = |rr, d, ay, h| {
-                let p = ContactPoint { gap: 0.0, r: rr, delta: d, axle_y: ay, wheel_y: 0.0, hertz: h };
+            let one = |side| {
+                let p = r.rigid_point(side);
                 PointPair { tread: p, flange: ContactPoint { gap: SECONDARY_MAX_GAP, ..p } }
             };
-            return [
-                one(r.r_left, r.delta_left, r.axle_y_left, r.hertz_left),
-                one(r.r_right, r.delta_right, r.axle_y_right, r.hertz_right),
-            ];
+            return [one(Side::Left), one(Side::Right)];
         }
         let x = (y - self.y0) / self.step;
         let xc = if x.is_finite() { x.clamp(0.0, (n - 1) as f64) } else { 0.5 * (n - 1) as f64 };
@@ -283,6 +310,9 @@ impl ContactTable {
             delta: lerp(p.delta, q.delta, w),
             axle_y: lerp(p.axle_y, q.axle_y, w),
             wheel_y: lerp(p.wheel_y, q.wheel_y, w),
+            delta_wheel: lerp(p.delta_wheel, q.delta_wheel, w),
+            curvature_wheel: lerp(p.curvature_wheel, q.curvature_wheel, w),
+            curvature_rail: lerp(p.curvature_rail, q.curvature_rail, w),
             hertz: lerp_hertz(&p.hertz, &q.hertz, w),
         };
         let pair = |p: &PointPair, q: &PointPair| PointPair { tread: lp(&p.tread, &q.tread), flange: lp(&p.flange, &q.flange) };
@@ -303,27 +333,65 @@ fn side_of(c: &WheelsetContact, side: Side) -> &WheelContact {
     }
 }
 
-/// The Hertz shape of one wheel's contact. The rolling-direction curvature
-/// of the wheel is `cos δ_wheel / r` (Meusnier); the straight rail has none.
-/// A non-convex lateral sum (conformal contact) is floored at 1 % of the
+/// The Hertz shape of a wheel–rail contact of rolling radius `r` (m), contact
+/// angle to the axle `delta_wheel` (rad) and transverse curvatures of wheel
+/// and rail (1/m, convex positive). The rolling-direction curvature of the
+/// wheel is `cos δ_wheel / r` (Meusnier); the straight rail has none. A
+/// non-convex lateral sum (conformal contact) is floored at 1 % of the
 /// longitudinal one so that a very wide ellipse results instead of an error.
+pub fn hertz_shape(r: f64, delta_wheel: f64, curvature_wheel: f64, curvature_rail: f64) -> Result<HertzShape, HertzError> {
+    let kx = delta_wheel.cos() / r;
+    let ky = (curvature_wheel + curvature_rail).max(0.01 * kx);
+    HertzShape::from_curvatures(kx, ky)
+}
+
+/// [`hertz_shape`] of a rigid contact; where Hertz theory does not apply, a
+/// circle of the rolling-direction curvature.
+fn rigid_hertz(r: f64, delta_wheel: f64, curvature_wheel: f64, curvature_rail: f64) -> HertzShape {
+    hertz_shape(r, delta_wheel, curvature_wheel, curvature_rail).unwrap_or(HertzShape {
+        m_x: 1.0,
+        m_y: 1.0,
+        curvature_sum: delta_wheel.cos() / r,
+        approach_factor: 0.75,
+    })
+}
+
+/// The Hertz shape of one wheel's rigid contact ([`hertz_shape`]; a circle
+/// where Hertz theory does not apply).
 pub fn hertz_shape_of(c: &WheelContact) -> HertzShape {
-    let kx = c.wheel_contact_angle.cos() / c.rolling_radius;
-    let ky = (c.wheel_curvature + c.rail_curvature).max(0.01 * kx);
-    HertzShape::from_curvatures(kx, ky).unwrap_or(HertzShape { m_x: 1.0, m_y: 1.0, curvature_sum: kx, approach_factor: 0.75 })
+    rigid_hertz(c.rolling_radius, c.wheel_contact_angle, c.wheel_curvature, c.rail_curvature)
 }
 
 /// The rigid contact as a candidate point (gap 0).
 fn point_of(c: &WheelContact) -> ContactPoint {
-    ContactPoint { gap: 0.0, r: c.rolling_radius, delta: c.contact_angle, axle_y: c.axle_y, wheel_y: c.wheel_y, hertz: hertz_shape_of(c) }
+    ContactPoint {
+        gap: 0.0,
+        r: c.rolling_radius,
+        delta: c.contact_angle,
+        axle_y: c.axle_y,
+        wheel_y: c.wheel_y,
+        delta_wheel: c.wheel_contact_angle,
+        curvature_wheel: c.wheel_curvature,
+        curvature_rail: c.rail_curvature,
+        hertz: hertz_shape_of(c),
+    }
 }
 
 /// The other candidate point, with its gap.
 fn secondary_point(c: &WheelContact, s: &SecondaryContact) -> ContactPoint {
-    let kx = s.wheel_contact_angle.cos() / s.rolling_radius;
-    let ky = (s.wheel_curvature + s.rail_curvature).max(0.01 * kx);
-    let hertz = HertzShape::from_curvatures(kx, ky).unwrap_or_else(|_| hertz_shape_of(c));
-    ContactPoint { gap: s.gap, r: s.rolling_radius, delta: s.contact_angle, axle_y: s.axle_y, wheel_y: s.wheel_y, hertz }
+    let rigid = hertz_shape_of(c);
+    ContactPoint {
+        gap: s.gap,
+        r: s.rolling_radius,
+        delta: s.contact_angle,
+        axle_y: s.axle_y,
+        wheel_y: s.wheel_y,
+        delta_wheel: s.wheel_contact_angle,
+        curvature_wheel: s.wheel_curvature,
+        curvature_rail: s.rail_curvature,
+        hertz: rigid,
+    }
+    .with_hertz(rigid)
 }
 
 /// The point pairs of every row. Where a wheel has a second point, the two
@@ -401,6 +469,46 @@ fn row_of(c: &WheelsetContact, z0: f64) -> TableRow {
         axle_y_right: c.right.axle_y,
         hertz_left: hertz_shape_of(&c.left),
         hertz_right: hertz_shape_of(&c.right),
+    }
+}
+
+impl TableRow {
+    /// The row with both Hertz shapes computed from its radii, wheel contact
+    /// angles and curvatures, as [`ContactTable::build`] computes them.
+    pub fn with_hertz(self) -> Self {
+        Self {
+            hertz_left: rigid_hertz(self.r_left, self.delta_wheel_left, self.curvature_wheel_left, self.curvature_rail_left),
+            hertz_right: rigid_hertz(self.r_right, self.delta_wheel_right, self.curvature_wheel_right, self.curvature_rail_right),
+            ..self
+        }
+    }
+
+    /// One wheel's rigid contact of this row as a candidate point (gap 0).
+    pub fn rigid_point(&self, side: Side) -> ContactPoint {
+        match side {
+            Side::Left => ContactPoint {
+                gap: 0.0,
+                r: self.r_left,
+                delta: self.delta_left,
+                axle_y: self.axle_y_left,
+                wheel_y: self.wheel_y_left,
+                delta_wheel: self.delta_wheel_left,
+                curvature_wheel: self.curvature_wheel_left,
+                curvature_rail: self.curvature_rail_left,
+                hertz: self.hertz_left,
+            },
+            Side::Right => ContactPoint {
+                gap: 0.0,
+                r: self.r_right,
+                delta: self.delta_right,
+                axle_y: self.axle_y_right,
+                wheel_y: self.wheel_y_right,
+                delta_wheel: self.delta_wheel_right,
+                curvature_wheel: self.curvature_wheel_right,
+                curvature_rail: self.curvature_rail_right,
+                hertz: self.hertz_right,
+            },
+        }
     }
 }
 
