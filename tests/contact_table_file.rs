@@ -1,9 +1,11 @@
 //! Contact tables as files (`contact::table_file`): bit-identical round
 //! trips on the benchmark and the worn profile pairs, a partner's coned-wheel
 //! table against the closed forms of THEORY §1, every refusal of the reader
-//! with the line, column and limit it names, the fingerprint against the
-//! documented SHA-256, and `railfmu geometry --table-out` against its own
-//! `--json` rows.
+//! with the line, column and limit it names, both fingerprints against the
+//! documented SHA-256 computed here with sha2, a stated fingerprint refusing
+//! any number changed by one ulp, and `railfmu geometry --table-out` against
+//! its own `--json` rows and, bit for bit, the table the nonlinear model
+//! builds from the same profiles.
 
 #[path = "data_common/mod.rs"]
 mod data_common;
@@ -126,7 +128,7 @@ fn assert_bit_identical(a: &ContactTable, b: &ContactTable) {
 // Round trips
 
 #[test]
-fn coach_table_round_trips_bit_identically_and_quickly() {
+fn coach_table_round_trips_bit_identically() {
     let table = coach_table();
     assert_eq!(table.rows.len(), 481);
     assert!(table.jumps.len() >= 6, "the benchmark pair has jumps to carry: {}", table.jumps.len());
