@@ -1,6 +1,7 @@
 //! Vehicle dynamics: the linear matrices, eigen-analysis and time integration.
 
 pub mod curving;
+pub mod curving_nonlinear;
 pub mod eigen;
 pub mod hunting;
 pub mod integrate;
