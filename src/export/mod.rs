@@ -168,6 +168,76 @@ pub fn bundle_profiles(desc: &Description, base_dir: &Path) -> Result<Bundled, E
     Ok((d, files))
 }
 
+/// Folder of `resources/` that holds the contact tables.
+pub const TABLE_FOLDER: &str = "contact";
+
+/// The description as stored in an FMU, for the contact tables of a
+/// nonlinear model: the tables are computed here from the profiles (or read
+/// from the `table` files) and stored as `resources/contact/table-K.csv`
+/// (one per distinct table), the description naming them under
+/// `[contact] table` with their fingerprints, so the FMU reads them at
+/// instantiation instead of building them. The profiles go in as well
+/// ([`bundle_profiles`]), as the record of what the tables came from, but
+/// the FMU's description no longer names them. A linear model's
+/// description is bundled by [`bundle_profiles`] alone.
+pub fn bundle_tables(desc: &Description, base_dir: &Path) -> Result<Bundled, ExportError> {
+    let nonlinear = desc.contact.as_ref().is_some_and(|c| c.model == crate::vehicle::ModelKind::Nonlinear);
+    let has_tables = desc.contact.as_ref().is_some_and(|c| c.table.is_some() || c.wheel.is_some());
+    if !nonlinear || !has_tables {
+        return bundle_profiles(desc, base_dir);
+    }
+    let asm = Assembly::new(desc)?;
+    let contact = desc.contact.as_ref().expect("checked above");
+    let to_vehicle = |e: crate::dynamics::nonlinear::NonlinearError| {
+        let (field, message) = match e {
+            crate::dynamics::nonlinear::NonlinearError::Field { field, reason } => (field, reason),
+            other => ("contact".to_string(), other.to_string()),
+        };
+        ExportError::Vehicle(VehicleError::Field { field, message })
+    };
+    let model = crate::dynamics::nonlinear::NonlinearModel::new(&asm, contact, base_dir).map_err(to_vehicle)?;
+    let (mut d, mut files) = bundle_profiles(desc, base_dir)?;
+    let mut names: Vec<String> = Vec::new();
+    let mut prints: Vec<String> = Vec::new();
+    // Wheelsets with equal r0 share one table (one Arc): write each once.
+    let mut written: Vec<*const crate::contact::table::ContactTable> = Vec::new();
+    let mut per_wheelset: Vec<usize> = Vec::new();
+    for k in 0..asm.wheelsets.len() {
+        let t = model.table_of(k).expect("a nonlinear model with tables");
+        let j = match written.iter().position(|&p| p == std::sync::Arc::as_ptr(t)) {
+            Some(j) => j,
+            None => {
+                let mut text = Vec::new();
+                crate::contact::table_file::write(&mut text, t, None).map_err(|e| {
+                    ExportError::Vehicle(VehicleError::Field {
+                        field: "contact.table".into(),
+                        message: format!("cannot write the contact table: {e}"),
+                    })
+                })?;
+                let inside = format!("{TABLE_FOLDER}/table-{}.csv", written.len() + 1);
+                files.push((format!("resources/{inside}"), text));
+                names.push(inside);
+                prints.push(crate::contact::table_file::fingerprint(t));
+                written.push(std::sync::Arc::as_ptr(t));
+                written.len() - 1
+            }
+        };
+        per_wheelset.push(j);
+    }
+    let c = d.contact.as_mut().expect("checked above");
+    c.wheel = None;
+    c.rail = None;
+    use crate::vehicle::OneOrMany;
+    if names.len() == 1 {
+        c.table = Some(OneOrMany::One(names[0].clone()));
+        c.table_fingerprint = Some(OneOrMany::One(prints[0].clone()));
+    } else {
+        c.table = Some(OneOrMany::Many(per_wheelset.iter().map(|&j| names[j].clone()).collect()));
+        c.table_fingerprint = Some(OneOrMany::Many(per_wheelset.iter().map(|&j| prints[j].clone()).collect()));
+    }
+    Ok((d, files))
+}
+
 /// Folder of `resources/` that holds the measured alignment file of an
 /// embedded `[track]`.
 pub const TRACK_FOLDER: &str = "track";
@@ -204,7 +274,7 @@ pub fn bundle_track(desc: &Description, base_dir: &Path) -> Result<Bundled, Expo
 /// The description exactly as an FMU of `desc` stores it (the one its GUID
 /// hashes), and the files it names: [`bundle_profiles`] then [`bundle_track`].
 pub fn bundle(desc: &Description, base_dir: &Path) -> Result<Bundled, ExportError> {
-    let (d, mut files) = bundle_profiles(desc, base_dir)?;
+    let (d, mut files) = bundle_tables(desc, base_dir)?;
     let (d, track_files) = bundle_track(&d, base_dir)?;
     files.extend(track_files);
     Ok((d, files))

@@ -605,5 +605,11 @@ fn validate_contact(c: &super::ContactSpec) -> Result<(), VehicleError> {
     if c.wheel.is_some() != c.rail.is_some() {
         return Err(VehicleError::field("contact.wheel", "give both wheel and rail profiles, or neither (linearised geometry)"));
     }
+    if c.table.is_some() && c.wheel.is_some() {
+        return Err(VehicleError::field("contact.table", "give either a contact table or wheel and rail profiles, not both"));
+    }
+    if c.table_fingerprint.is_some() && c.table.is_none() {
+        return Err(VehicleError::field("contact.table_fingerprint", "only with contact.table"));
+    }
     Ok(())
 }

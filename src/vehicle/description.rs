@@ -336,6 +336,17 @@ pub struct ContactSpec {
     /// Rail profile file (.prr, .ban, .csv); required with `wheel`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail: Option<String>,
+    /// Contact table file(s) in railfmu's table format (docs/CONTACT.md,
+    /// `railfmu geometry --table-out`), used in place of `wheel` and `rail`:
+    /// one file for every wheelset, or a list of one per wheelset. Each
+    /// table's central rolling radius must be its wheelset's r0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub table: Option<OneOrMany>,
+    /// Fingerprints of the tables' contents (`contact::table_file::fingerprint`),
+    /// one per entry of `table`: a table that differs is refused. `railfmu
+    /// export` writes them for the tables it puts into the FMU.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub table_fingerprint: Option<OneOrMany>,
     /// Track gauge, m, measured `gauge_depth` below the rail tops.
     #[serde(default = "d_gauge")]
     pub gauge: f64,
@@ -393,6 +404,26 @@ pub struct ContactSpec {
     pub load_height: Option<f64>,
 }
 
+/// One string or a list of them (`table = "a.csv"` or `table = ["a.csv", "b.csv"]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum OneOrMany {
+    /// One entry.
+    One(String),
+    /// A list.
+    Many(Vec<String>),
+}
+
+impl OneOrMany {
+    /// The entries.
+    pub fn list(&self) -> Vec<&str> {
+        match self {
+            OneOrMany::One(s) => vec![s.as_str()],
+            OneOrMany::Many(v) => v.iter().map(String::as_str).collect(),
+        }
+    }
+}
+
 impl ContactSpec {
     /// The rail rotation the profiles are placed with: `inclination` when
     /// given, else automatic — a rail file that is already inclined (cant
@@ -436,6 +467,8 @@ impl ContactSpec {
     /// ```
     pub fn coned(creep_law: &str) -> ContactSpec {
         ContactSpec {
+            table: None,
+            table_fingerprint: None,
             model: ModelKind::Nonlinear,
             wheel: None,
             rail: None,

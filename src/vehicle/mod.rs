@@ -17,8 +17,8 @@ pub mod units;
 
 pub use assembly::{Assembly, Body, Characteristic, Coordinate, Element, NonlinearElement, Wheelset};
 pub use description::{
-    BodySpec, ContactSpec, Description, Direction, ElementKind, ElementSpec, Freedom, ModelKind, ParameterSpec, SolverMethod, SolverSpec,
-    Value, WheelsetSpec,
+    BodySpec, ContactSpec, Description, Direction, ElementKind, ElementSpec, Freedom, ModelKind, OneOrMany, ParameterSpec, SolverMethod,
+    SolverSpec, Value, WheelsetSpec,
 };
 pub use params::Params;
 

@@ -317,6 +317,10 @@ impl NonlinearModel {
             ));
         }
         let geometry = match (&contact.wheel, &contact.rail) {
+            _ if contact.table.is_some() && (contact.wheel.is_some() || contact.rail.is_some()) => {
+                return Err(field("contact.table", "give either a contact table or wheel and rail profiles, not both"));
+            }
+            (None, None) if contact.table.is_some() => Geometry::Table(file_tables(asm, contact, base_dir)?),
             (Some(w), Some(r)) => Geometry::Table(profile_tables(asm, contact, &base_dir.join(w), &base_dir.join(r))?),
             (None, None) => {
                 if !(contact.flange_clearance > 0.0 && contact.flange_stiffness >= 0.0) {
@@ -990,6 +994,67 @@ fn profile_tables(
         let geo = WheelsetGeometry::symmetric(&wheel, &rail, &setup).map_err(|e| named(e, &radius_field))?;
         let table = Arc::new(ContactTable::build(&geo, &contact.table_options()).map_err(|e| named(e, &radius_field))?);
         built.push((w.r0, table.clone()));
+        out.push(table);
+    }
+    Ok(out)
+}
+
+/// Largest difference between a table's central rolling radius and its
+/// wheelset's r0 that is accepted, m.
+pub const TABLE_RADIUS_TOLERANCE: f64 = 1e-4;
+
+/// The contact tables named by `[contact] table` (one file for every
+/// wheelset, or one per wheelset), read once per file, checked against
+/// `table_fingerprint` when given and against each wheelset's r0.
+fn file_tables(asm: &Assembly, contact: &ContactSpec, base_dir: &Path) -> Result<Vec<Arc<ContactTable>>, NonlinearError> {
+    let files = contact.table.as_ref().map(|t| t.list()).unwrap_or_default();
+    let n = asm.wheelsets.len();
+    if files.is_empty() || (files.len() != 1 && files.len() != n) {
+        return Err(field("contact.table", format!("{} files for {n} wheelsets: give one file for all or one per wheelset", files.len())));
+    }
+    let prints = contact.table_fingerprint.as_ref().map(|t| t.list());
+    if let Some(p) = &prints
+        && p.len() != files.len()
+    {
+        return Err(field("contact.table_fingerprint", format!("{} entries for {} tables: give one per table", p.len(), files.len())));
+    }
+    let mut read: Vec<(&str, Arc<ContactTable>)> = Vec::new();
+    let mut out = Vec::with_capacity(n);
+    for (i, w) in asm.wheelsets.iter().enumerate() {
+        let j = if files.len() == 1 { 0 } else { i };
+        let name = if files.len() == 1 { "contact.table".to_string() } else { format!("contact.table[{j}]") };
+        let table = match read.iter().find(|(f, _)| *f == files[j]) {
+            Some((_, t)) => t.clone(),
+            None => {
+                let path = base_dir.join(files[j]);
+                let (t, _) = crate::contact::table_file::read_path(&path).map_err(|e| field(&name, e.to_string()))?;
+                if let Some(p) = &prints {
+                    let got = crate::contact::table_file::fingerprint(&t);
+                    if got != p[j] {
+                        return Err(field(
+                            format!("contact.table_fingerprint[{j}]"),
+                            format!("the table '{}' has fingerprint {got}, the vehicle expects {}", files[j], p[j]),
+                        ));
+                    }
+                }
+                let t = Arc::new(t);
+                read.push((files[j], t.clone()));
+                t
+            }
+        };
+        let c = table.eval(0.0);
+        let r = 0.5 * (c.row.r_left + c.row.r_right);
+        if !((r - w.r0).abs() <= TABLE_RADIUS_TOLERANCE) {
+            return Err(field(
+                format!("wheelset[{i}] '{}'.r0", w.name),
+                format!(
+                    "{} m, but {name} '{}' has a central rolling radius of {r} m: they must agree within {} mm",
+                    w.r0,
+                    files[j],
+                    TABLE_RADIUS_TOLERANCE * 1e3
+                ),
+            ));
+        }
         out.push(table);
     }
     Ok(out)
