@@ -7,32 +7,14 @@ use railfmu::dynamics::{LinearModel, eigen};
 use railfmu::simulation::{Simulation, StepOutcome};
 use railfmu::vehicle::{self, Assembly};
 
-/// Decay rate σ (1/s) and angular frequency ω (rad/s) of a sampled damped
-/// oscillation, from its zero crossings and its interpolated extrema.
-fn fit_decay(t: &[f64], y: &[f64]) -> (f64, f64) {
-    let mut zeros = Vec::new();
-    let mut peaks = Vec::new();
-    for i in 1..y.len() - 1 {
-        if y[i - 1] < 0.0 && y[i] >= 0.0 {
-            zeros.push(t[i - 1] + (t[i] - t[i - 1]) * (-y[i - 1]) / (y[i] - y[i - 1]));
-        }
-        let (a, b, c) = (y[i - 1].abs(), y[i].abs(), y[i + 1].abs());
-        if b > a && b >= c {
-            // Parabola through the three samples.
-            let d = (a - c) / (2.0 * (a - 2.0 * b + c));
-            let h = t[i] - t[i - 1];
-            peaks.push((t[i] + d * h, b - 0.25 * (a - c) * d));
-        }
-    }
-    let period = (zeros[zeros.len() - 1] - zeros[0]) / (zeros.len() - 1) as f64;
-    // Least-squares slope of ln|peak| against time.
-    let n = peaks.len() as f64;
-    let (st, sl) = peaks.iter().fold((0.0, 0.0), |(a, b), (tt, p)| (a + tt, b + p.ln()));
-    let (mt, ml) = (st / n, sl / n);
-    let (num, den) = peaks.iter().fold((0.0, 0.0), |(a, b), (tt, p)| (a + (tt - mt) * (p.ln() - ml), b + (tt - mt).powi(2)));
-    (num / den, 2.0 * std::f64::consts::PI / period)
-}
+mod fit_common;
+use fit_common::fit_decay;
 
+/// The three-axle vehicle (kt = kyd = 0.1 MN/m) released at 45 m/s from a
+/// 3 mm offset: from 2 to 10 s wheelset 1 decays at the least-damped
+/// eigenvalue's real part and oscillates at its frequency. Tolerances 1e-4
+/// of the rate and 1e-6 of the frequency: ten times the gap the fit leaves
+/// (7.5e-6 and 7e-8, the trace of the next mode 2 s after the release).
 #[test]
 fn free_response_follows_least_damped_eigenvalue() {
     let v = 45.0;
@@ -68,9 +50,9 @@ fn free_response_follows_least_damped_eigenvalue() {
         }
     }
     let (sigma, omega) = fit_decay(&t, &y);
-    eprintln!("fitted sigma = {sigma:.5} 1/s, omega = {omega:.5} rad/s; eigenvalue {lam:.5}");
-    assert!((omega - lam.im.abs()).abs() / lam.im.abs() < 2e-3, "frequency {omega} rad/s vs eigenvalue {lam}");
-    assert!((sigma - lam.re).abs() / lam.re.abs() < 1e-2, "decay rate {sigma} 1/s vs eigenvalue {lam}");
+    eprintln!("fitted sigma = {sigma:.9} 1/s, omega = {omega:.9} rad/s; eigenvalue {lam:.9}");
+    assert!((omega - lam.im.abs()).abs() / lam.im.abs() < 1e-6, "frequency {omega} rad/s vs eigenvalue {lam}");
+    assert!((sigma - lam.re).abs() / lam.re.abs() < 1e-4, "decay rate {sigma} 1/s vs eigenvalue {lam}");
 }
 
 /// The unrestrained wheelset oscillates at the kinematic (Klingel) frequency
