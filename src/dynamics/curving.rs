@@ -6,7 +6,7 @@
 //! pure-rolling (Redtenbacher) position of a free wheelset is
 //! `y = −r0·l·κ/λ` (outwards, THEORY §5).
 
-use super::linear::{GRAVITY, LinearModel};
+use super::linear::{GRAVITY, LinearModel, Side, WheelsetMotion, linear_wheel_creep};
 use crate::vehicle::Assembly;
 
 /// Steady state of one wheelset.
@@ -18,9 +18,12 @@ pub struct WheelsetCurving {
     pub psi: f64,
     /// Pure-rolling displacement −r0·l·κ/λ, m (NaN for λ = 0).
     pub rolling_line: f64,
-    /// Longitudinal creep force, left and right wheel, N.
+    /// Longitudinal creep force, left and right wheel, N
+    /// ([`linear_wheel_creep`]).
     pub fx: [f64; 2],
-    /// Lateral creep force, left and right wheel, N.
+    /// Lateral creep force, left and right wheel, N, with the spin part of
+    /// the whole contact angle ([`linear_wheel_creep`]: each wheel carries
+    /// ±f23·δ0/r0 even when the wheelset is central; it cancels in the sum).
     pub fy: [f64; 2],
 }
 
@@ -41,8 +44,10 @@ pub struct Curving {
     pub wheelsets: Vec<WheelsetCurving>,
     /// Force of every suspension element (stiffness × extension), N or N·m.
     pub element_forces: Vec<(String, f64)>,
-    /// True when every wheelset has (to 1e-9 relative) zero longitudinal and
-    /// lateral creep force: perfect steering.
+    /// True when every wheel rolls without longitudinal and lateral creepage
+    /// (to 1e-9 of l·|κ|): perfect steering, the wheelsets radial on their
+    /// rolling lines. The coned wheels' spin creepage remains (and with it
+    /// each wheel's spin force ±f23·δ0/r0, see [`WheelsetCurving::fy`]).
     pub perfect_steering: bool,
 }
 
@@ -55,22 +60,18 @@ pub fn steady_curving(asm: &Assembly, model: &LinearModel, curvature: f64, cant:
     let q = k.lu().solve(&q_force)?;
     let dir = model.direction;
     let mut wheelsets = Vec::new();
-    let mut scale = 0.0f64;
+    let mut perfect_steering = true;
+    // A steady state has no rates: the speed divides only zeros in the creepages.
+    let v = speed.abs().max(f64::MIN_POSITIVE);
     for w in &asm.wheelsets {
         let (y, psi) = (q[w.iy], q[w.iy + 1]);
-        let mut fx = [0.0; 2];
-        let mut fy = [0.0; 2];
-        for (j, side) in [1.0, -1.0].into_iter().enumerate() {
-            // Steady state: no rates; THEORY §2 with the curve terms.
-            let xi_x = side * dir * (-w.lambda * y / w.r0 - w.l * curvature);
-            let xi_y = -dir * psi;
-            let delta = w.delta0 + side * w.epsilon * y / w.l;
-            // The constant ±δ0/r0 spin part cancels between the wheels.
-            let spin = curvature - side * (delta - w.delta0) / w.r0;
-            fx[j] = -w.f11 * xi_x;
-            fy[j] = -w.f22 * xi_y - w.f23 * spin;
-        }
-        scale = scale.max(w.f11 * w.l * curvature.abs());
+        let motion = WheelsetMotion { y, psi, curvature, ..WheelsetMotion::default() };
+        let creep = [Side::Left, Side::Right].map(|side| linear_wheel_creep(w, dir, v, &motion, side));
+        let (fx, fy) = (creep.map(|c| c.fx), creep.map(|c| c.fy));
+        // Pure rolling: no longitudinal or lateral creepage on either wheel,
+        // relative to the creepage l·κ that a wheelset off its rolling line meets.
+        let tol = 1e-9 * (w.l * curvature.abs()).max(1e-12);
+        perfect_steering &= creep.iter().all(|c| c.xi_x.abs() <= tol && c.xi_y.abs() <= tol);
         wheelsets.push(WheelsetCurving { y, psi, rolling_line: -w.r0 * w.l * curvature / w.lambda, fx, fy });
     }
     let element_forces = asm
@@ -81,7 +82,6 @@ pub fn steady_curving(asm: &Assembly, model: &LinearModel, curvature: f64, cant:
             (e.name.clone(), e.stiffness * ext)
         })
         .collect();
-    let perfect_steering = wheelsets.iter().all(|w| w.fx.iter().chain(&w.fy).all(|f| f.abs() <= 1e-9 * scale.max(1.0)));
     Some(Curving {
         curvature,
         cant,

@@ -13,7 +13,7 @@
 //! ways. The forcing Q comes from the track: lateral alignment
 //! y0 under each wheelset, curvature κ and cant φ0 (THEORY §5).
 
-use crate::vehicle::Assembly;
+use crate::vehicle::{Assembly, Wheelset};
 use nalgebra::{DMatrix, DVector};
 
 /// Standard gravity, m/s².
@@ -293,6 +293,104 @@ impl LinearModel {
     }
 }
 
+/// A wheel of a wheelset: left at y = +l, right at y = −l.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    /// The wheel at +l (towards +y).
+    Left,
+    /// The wheel at −l.
+    Right,
+}
+
+impl Side {
+    /// σ = +1 for the left wheel, −1 for the right.
+    pub fn sign(self) -> f64 {
+        match self {
+            Side::Left => 1.0,
+            Side::Right => -1.0,
+        }
+    }
+}
+
+/// What a wheelset's linear creepages depend on (THEORY §2), in the
+/// vehicle's own axes, measured from the local track centreline and tangent.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct WheelsetMotion {
+    /// Lateral displacement from the rails' alignment, y − y0, m.
+    pub y: f64,
+    /// Yaw from the local track tangent, rad.
+    pub psi: f64,
+    /// Lateral velocity ẏ, m/s.
+    pub y_rate: f64,
+    /// Yaw rate ψ̇, rad/s.
+    pub psi_rate: f64,
+    /// Curvature of the track, 1/m (positive towards +y).
+    pub curvature: f64,
+}
+
+/// One wheel's creepages and Kalker's linear creep forces on the wheel
+/// (from the rail), in the vehicle's axes: x towards the vehicle's front
+/// (against the running direction in reverse), y towards +y, in the contact
+/// plane of the linear theory (the track plane; the normal force's lateral
+/// component −σ·N·sin δ is not part of them).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct WheelCreep {
+    /// Longitudinal creepage ξx (0 on independently rotating wheels).
+    pub xi_x: f64,
+    /// Lateral creepage ξy.
+    pub xi_y: f64,
+    /// Spin creepage ω, 1/m.
+    pub spin: f64,
+    /// Longitudinal creep force Fx = −f11·ξx, N.
+    pub fx: f64,
+    /// Lateral creep force Fy = −f22·ξy − f23·ω, N.
+    pub fy: f64,
+    /// Spin creep moment about the contact normal, Mz = f23·ξy in the
+    /// running direction's frame (the f33 term omitted, as in the equations
+    /// of motion), N·m.
+    pub mz: f64,
+}
+
+/// The creepages and linear creep forces of one wheel of wheelset `w`
+/// running at `speed` (m/s, > 0) with `direction` +1 (forward) or −1
+/// (reverse): Kalker's linear laws of THEORY §2 with the curve terms, the
+/// forces whose sums over the two wheels are the creep terms of
+/// [`LinearModel`] (every creep entry of its matrices is such a sum).
+///
+/// With σ = ±1 (left, right), d the direction and δσ = δ0 + σ·ε·y/l:
+///
+/// ```text
+/// ξx = σ·(−l·ψ̇/V + d·(−λ·y/r0 − l·κ))      (0 with independently rotating wheels)
+/// ξy = ẏ/V − d·ψ
+/// ω  = d·ψ̇/V + κ − σ·δσ/r0
+/// Fx = −f11·ξx,  Fy = −f22·ξy − f23·ω,  Mz = d·f23·ξy
+/// ```
+///
+/// The spin term keeps the whole contact angle δσ, δ0 included, as
+/// THEORY §2 writes it (ω = ψ̇/V ∓ δj/rj): a coned wheel rolling centrally
+/// turns about its contact normal at ∓V·sin δ0/r0, so each wheel carries a
+/// lateral spin force ±f23·δ0/r0 towards its field side (about 2 kN on the
+/// book's wheelset), which offsets part of its normal force's lateral
+/// component N·sin δ0. The two cancel only in the wheelset's sum, which is
+/// why the equations of motion (THEORY §3) show just the spin stiffness
+/// −2·f23·ε/(l·r0). A per-wheel force without δ0 would be that of a wheel
+/// with no central contact angle, not of the wheel modelled. The spin term
+/// divides by r0, not r0 ± λy: the equations of motion keep the first order
+/// in y only (r would add ∓f23·δ0·λ·y/r0², which they omit).
+///
+/// Reverse running is the vehicle turned round: the creepages are those of
+/// the forward wheel in the rolling frame (x, y turned by 180°), so the y–ψ
+/// cross terms change sign, as in [`LinearModel`].
+pub fn linear_wheel_creep(w: &Wheelset, direction: f64, speed: f64, motion: &WheelsetMotion, side: Side) -> WheelCreep {
+    let (s, d, v) = (side.sign(), direction, speed);
+    let m = motion;
+    let xi_x = if w.independent_wheels { 0.0 } else { s * (-w.l * m.psi_rate / v + d * (-w.lambda * m.y / w.r0 - w.l * m.curvature)) };
+    let xi_y = m.y_rate / v - d * m.psi;
+    let delta = w.delta0 + s * w.epsilon * m.y / w.l;
+    let spin = d * m.psi_rate / v + m.curvature - s * delta / w.r0;
+    WheelCreep { xi_x, xi_y, spin, fx: -w.f11 * xi_x, fy: -w.f22 * xi_y - w.f23 * spin, mz: d * w.f23 * xi_y }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -346,5 +444,219 @@ mod tests {
         let (p1, p3) = (asm.coord("w1.psi").unwrap(), asm.coord("w3.psi").unwrap());
         let kt = 0.2e6;
         assert!((m.susp_stiffness[(p1, p3)] - kt * (2.0 * 4.125f64).powi(2)).abs() < 1e-6);
+    }
+    /// A wheelset of round numbers for hand calculations.
+    fn hand_wheelset(independent_wheels: bool) -> Wheelset {
+        Wheelset {
+            name: "hand".into(),
+            x: 0.0,
+            mass: 1000.0,
+            yaw_inertia: 500.0,
+            spin_inertia: 100.0,
+            r0: 0.5,
+            l: 0.75,
+            lambda: 0.2,
+            delta0: 0.1,
+            epsilon: 2.0,
+            axle_load: 1e5,
+            f11: 1e7,
+            f22: 8e6,
+            f23: 2e4,
+            f33: 10.0,
+            independent_wheels,
+            iy: 0,
+        }
+    }
+
+    /// THEORY §2 by hand for r0 = 0.5 m, l = 0.75 m, λ = 0.2, δ0 = 0.1,
+    /// ε = 2, f11 = 10 MN, f22 = 8 MN, f23 = 20 kN·m at V = 25 m/s, κ = 1/500
+    /// and y = 2 mm, ψ = 1 mrad, ẏ = 0.05 m/s, ψ̇ = 0.02 rad/s:
+    /// lψ̇/V = 0.0006, λy/r0 = 0.0008, lκ = 0.0015, ẏ/V = 0.002, ψ̇/V = 0.0008,
+    /// δ_L/r0 = (0.1 + 2·0.002/0.75)/0.5 = 0.2 + 0.032/3, δ_R/r0 = 0.2 − 0.032/3.
+    /// Forward: ξx = ∓0.0029, ξy = 0.001, ω_L = 0.0028 − δ_L/r0,
+    /// ω_R = 0.0028 + δ_R/r0. Reverse (ψ̇/V and ψ, λy/r0 + lκ change sign):
+    /// ξx = ±0.0017, ξy = 0.003, ω_L = 0.0012 − δ_L/r0, ω_R = 0.0012 + δ_R/r0,
+    /// Mz = −f23·ξy. In both, Fy_L − Fy_R = 2·f23·δ0/r0 = 8000 N: the spin
+    /// of the central contact angle.
+    #[test]
+    fn wheel_creep_by_hand() {
+        let motion = WheelsetMotion { y: 2e-3, psi: 1e-3, y_rate: 0.05, psi_rate: 0.02, curvature: 2e-3 };
+        let (dl, dr) = (0.2 + 0.032 / 3.0, 0.2 - 0.032 / 3.0);
+        // (direction, side, ξx, ξy, ω, Mz)
+        let cases = [
+            (1.0, Side::Left, -0.0029, 0.001, 0.0028 - dl, 20.0),
+            (1.0, Side::Right, 0.0029, 0.001, 0.0028 + dr, 20.0),
+            (-1.0, Side::Left, 0.0017, 0.003, 0.0012 - dl, -60.0),
+            (-1.0, Side::Right, -0.0017, 0.003, 0.0012 + dr, -60.0),
+        ];
+        for independent in [false, true] {
+            let w = hand_wheelset(independent);
+            for (d, side, xi_x, xi_y, spin, mz) in cases {
+                let c = linear_wheel_creep(&w, d, 25.0, &motion, side);
+                let xi_x = if independent { 0.0 } else { xi_x };
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+                let what = format!("direction {d}, {side:?}, independent {independent}: {c:?}");
+                assert!(close(c.xi_x, xi_x) && close(c.xi_y, xi_y) && close(c.spin, spin), "{what}");
+                assert!(close(c.fx, -1e7 * xi_x), "{what}");
+                assert!(close(c.fy, -8e6 * xi_y - 2e4 * spin), "{what}");
+                assert!(close(c.mz, mz), "{what}");
+            }
+            for d in [1.0, -1.0] {
+                let (l, r) = (linear_wheel_creep(&w, d, 25.0, &motion, Side::Left), linear_wheel_creep(&w, d, 25.0, &motion, Side::Right));
+                assert!((l.fy - r.fy - 8000.0).abs() < 1e-9, "Fy_L − Fy_R = {}", l.fy - r.fy);
+            }
+        }
+    }
+
+    /// The two wheels' creep forces add up to the creep terms of the
+    /// assembled matrices (built entry by entry from THEORY §3, not from the
+    /// per-wheel function): lateral Fy_L + Fy_R and yaw Σ(−σ·l·Fx + Mz) equal
+    /// −(B/V)·q̇ − C_creep·q + κ·kappa_creep + y0_creep·y0 on every
+    /// wheelset's rows, forward and in reverse, for the three-axle vehicle and
+    /// a two-axle vehicle of unequal wheelsets, one with independently
+    /// rotating wheels.
+    #[test]
+    fn wheel_creep_forces_add_up_to_the_creep_matrices() {
+        let own = r#"
+name = "unequal two-axle"
+description = "test vehicle"
+reference = "none"
+speed = 30.0
+
+[parameters]
+mb = { value = 9000.0 }
+
+[[wheelset]]
+name = "w1"
+x = 3.0
+r0 = 0.46
+l = 0.75
+lambda = 0.25
+delta0 = 0.08
+epsilon = 9.0
+W = 60e3
+f11 = 7e6
+f22 = 6e6
+f23 = 12e3
+f33 = 15.0
+mass = 1100
+yaw_inertia = 600
+spin_inertia = 120
+
+[[wheelset]]
+name = "w2"
+x = -3.0
+r0 = 0.38
+l = 0.72
+lambda = 0.05
+delta0 = 0.02
+epsilon = 1.5
+W = 50e3
+f11 = 5e6
+f22 = 4.5e6
+f23 = 8e3
+f33 = 9.0
+mass = 900
+yaw_inertia = 400
+spin_inertia = 80
+independent_wheels = true
+
+[[body]]
+name = "body"
+mass = "mb"
+roll_inertia = 9000
+yaw_inertia = 60000
+
+[[element]]
+name = "lateral w1"
+kind = "lateral"
+a = "w1"
+b = "body"
+stiffness = 3e5
+
+[[element]]
+name = "lateral w2"
+kind = "lateral"
+a = "w2"
+b = "body"
+stiffness = 3e5
+"#;
+        let own = vehicle::Description::from_toml(own, "own").unwrap();
+        let three = vehicle::load("wickens-three-axle").unwrap();
+        for (name, base) in [("wickens-three-axle", three), ("unequal two-axle", own)] {
+            for direction in [vehicle::Direction::Forward, vehicle::Direction::Reverse] {
+                let mut desc = base.clone();
+                desc.direction = direction;
+                let asm = Assembly::new(&desc).unwrap();
+                let m = LinearModel::new(&asm);
+                let (v, kappa) = (33.0, 1.0 / 700.0);
+                let q = DVector::from_fn(m.n, |i, _| 1e-3 * ((i as f64 + 1.0) * 0.7).sin());
+                let qd = DVector::from_fn(m.n, |i, _| 2e-2 * ((i as f64 + 1.0) * 1.3).cos());
+                let y0: Vec<f64> = (0..asm.wheelsets.len()).map(|k| 4e-4 * (k as f64 - 0.5)).collect();
+                let from_matrices = -(&m.creep_damping * &qd) / v - &m.creep_stiffness * &q
+                    + &m.kappa_creep * kappa
+                    + &m.y0_creep * DVector::from_column_slice(&y0);
+                for (k, w) in asm.wheelsets.iter().enumerate() {
+                    let motion =
+                        WheelsetMotion { y: q[w.iy] - y0[k], psi: q[w.iy + 1], y_rate: qd[w.iy], psi_rate: qd[w.iy + 1], curvature: kappa };
+                    let c = [Side::Left, Side::Right].map(|s| linear_wheel_creep(w, m.direction, v, &motion, s));
+                    let lateral = c[0].fy + c[1].fy;
+                    let yaw: f64 = c.iter().zip([Side::Left, Side::Right]).map(|(c, s)| -s.sign() * w.l * c.fx + c.mz).sum();
+                    let what = format!("{name} {direction:?} wheelset {k}");
+                    let (ly, lp) = (from_matrices[w.iy], from_matrices[w.iy + 1]);
+                    assert!((lateral - ly).abs() <= 1e-12 * ly.abs().max(1.0), "{what}: ΣFy {lateral} vs {ly}");
+                    assert!((yaw - lp).abs() <= 1e-12 * lp.abs().max(1.0), "{what}: yaw {yaw} vs {lp}");
+                    assert!(lateral.abs() > 100.0 && yaw.abs() > 1.0, "{what}: a test that cannot fail: {lateral} N, {yaw} N·m");
+                }
+            }
+        }
+    }
+    /// The nonlinear model (THEORY §6: the creepages from the kinematics of
+    /// the spinning wheelset, with sin δ of each wheel's contact angle in the
+    /// spin), with the coned geometry and the linear creep law, gives each
+    /// wheel the same creep forces for a small motion: an independent
+    /// implementation of the same per-wheel physics, δ0's spin force
+    /// included. Its Fx is along the running direction (d·Fx), its Fy in the
+    /// vehicle's axes. Tolerance 1e-5 of the larger force: the nonlinear
+    /// kinematics differ in the second order (y ≈ 1e-5 m, ψ ≈ 1e-5 rad: the
+    /// gaps are ≈ 1e-6, and 1e-4 at ten times the motion).
+    #[test]
+    fn wheel_creep_agrees_with_the_nonlinear_model_for_small_motions() {
+        use crate::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput, WheelsetOutput};
+        for direction in [vehicle::Direction::Forward, vehicle::Direction::Reverse] {
+            let mut desc = vehicle::load("wickens-three-axle").unwrap();
+            desc.direction = direction;
+            let asm = Assembly::new(&desc).unwrap();
+            let lin = LinearModel::new(&asm);
+            let nl = NonlinearModel::new(&asm, &vehicle::ContactSpec::coned("linear"), std::path::Path::new(".")).unwrap();
+            let (v, kappa) = (30.0, 1e-4);
+            let mut x = vec![0.0; nl.n_states()];
+            for (k, w) in asm.wheelsets.iter().enumerate() {
+                let f = k as f64 + 1.0;
+                x[w.iy] = 1e-5 * f;
+                x[w.iy + 1] = -4e-6 * f;
+                x[lin.n + w.iy] = 2e-4 / f;
+                x[lin.n + w.iy + 1] = 1e-4 * f;
+            }
+            let ws = vec![WheelsetInput { kappa, ..WheelsetInput::default() }; asm.wheelsets.len()];
+            let mut out = vec![WheelsetOutput::default(); asm.wheelsets.len()];
+            nl.outputs(&x, &Inputs { speed: v, mu: 0.3, wheelsets: &ws, actuators: &[] }, &mut out);
+            for (w, o) in asm.wheelsets.iter().zip(&out) {
+                let motion = WheelsetMotion {
+                    y: x[w.iy],
+                    psi: x[w.iy + 1],
+                    y_rate: x[lin.n + w.iy],
+                    psi_rate: x[lin.n + w.iy + 1],
+                    curvature: kappa,
+                };
+                for (side, nw) in [(Side::Left, &o.left), (Side::Right, &o.right)] {
+                    let c = linear_wheel_creep(w, lin.direction, v, &motion, side);
+                    let scale = c.fx.abs().max(c.fy.abs());
+                    let what = format!("{direction:?} {} {side:?}: linear {c:?}, nonlinear Fx {} Fy {}", w.name, nw.fx, nw.fy);
+                    assert!((nw.fx - lin.direction * c.fx).abs() < 1e-5 * scale, "{what}");
+                    assert!((nw.fy - c.fy).abs() < 1e-5 * scale, "{what}");
+                }
+            }
+        }
     }
 }

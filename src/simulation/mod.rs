@@ -23,7 +23,7 @@ pub use variables::{Causality, Role, VarType, Variability, Variable};
 use crate::contact::derailment::prudhomme_limit;
 use crate::dynamics::LinearModel;
 use crate::dynamics::integrate::{Dopri5, IntegrationError, Tolerance};
-use crate::dynamics::linear::GRAVITY;
+use crate::dynamics::linear::{GRAVITY, Side, WheelsetMotion, linear_wheel_creep};
 use crate::dynamics::nonlinear::{Inputs, NonlinearError, NonlinearModel, WheelsetInput, WheelsetOutput};
 use crate::dynamics::stiff::Rosenbrock23;
 use crate::track::Track;
@@ -965,16 +965,15 @@ impl Simulation {
                 Role::Omega(k) => *val = self.nl_out[k].omega,
                 Role::CreepFx(k, right) | Role::CreepFy(k, right) => {
                     let w = &self.asm.wheelsets[k];
-                    let (y, psi, vy, rpsi) = (x[w.iy], x[w.iy + 1], x[n + w.iy], x[n + w.iy + 1]);
-                    let side = if right { -1.0 } else { 1.0 };
-                    let yr = y - y0[k];
-                    // THEORY §2 with the curve terms; in reverse running the
-                    // y–ψ cross terms change sign (see dynamics::linear).
-                    let xi_x = side * (-w.l * rpsi / v + dir * (-w.lambda * yr / w.r0 - w.l * kappa));
-                    let xi_y = vy / v - dir * psi;
-                    let delta = w.delta0 + side * w.epsilon * yr / w.l;
-                    let spin = dir * rpsi / v + kappa - side * delta / w.r0;
-                    *val = if matches!(var.role, Role::CreepFx(..)) { -w.f11 * xi_x } else { -w.f22 * xi_y - w.f23 * spin };
+                    let motion = WheelsetMotion {
+                        y: x[w.iy] - y0[k],
+                        psi: x[w.iy + 1],
+                        y_rate: x[n + w.iy],
+                        psi_rate: x[n + w.iy + 1],
+                        curvature: kappa,
+                    };
+                    let c = linear_wheel_creep(w, dir, v, &motion, if right { Side::Right } else { Side::Left });
+                    *val = if matches!(var.role, Role::CreepFx(..)) { c.fx } else { c.fy };
                 }
                 _ => {}
             }

@@ -397,7 +397,13 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
                 Output,
                 Continuous,
                 "N",
-                format!("longitudinal creep force on the {side} wheel ({law}), positive forward"),
+                if nonlinear {
+                    format!("longitudinal creep force on the {side} wheel ({law}), positive forward")
+                } else {
+                    format!(
+                        "longitudinal creep force on the {side} wheel (linear Kalker, −f11·ξx), positive towards the vehicle's front; 0 with independently rotating wheels"
+                    )
+                },
                 None,
                 Role::CreepFx(k, right),
             );
@@ -410,7 +416,7 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
                     format!("lateral creep force on the {side} wheel in the contact plane ({law})")
                 } else {
                     format!(
-                        "lateral creep force on the {side} wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels"
+                        "lateral creep force on the {side} wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force's lateral component"
                     )
                 },
                 None,
