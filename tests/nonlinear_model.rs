@@ -568,7 +568,9 @@ fn wheel_lift_is_reported_by_validity() {
 /// −(h·m_bodies + r0·Σm_w)·a in the steady curve (independent of how the
 /// bodies share the load between the axles), and Q_L + Q_R = W per axle.
 /// Shen–Hedrick–Elkins creep, R = 800 m at 20 m/s: the leading wheelset
-/// settles at −5.0 mm, in the two-point band of its outer wheel.
+/// settles at −5.0 mm, in the two-point band of its outer wheel (asserted:
+/// the flange-side point carries part of that wheel's load). Tolerance 1e-5
+/// (measured 2.1e-6; the residual rates of the settled state are < 1e-4).
 #[test]
 fn weight_transfer_balances_with_profile_levers() {
     let dir = &data_common::profiles_dir();
@@ -593,6 +595,15 @@ fn weight_transfer_balances_with_profile_levers() {
     let mut out = vec![WheelsetOutput::default(); asm.wheelsets.len()];
     m.outputs(&x, &inp, &mut out);
     let t = m.table().unwrap();
+    // The band the test is about: the leading wheelset's outer (right) wheel
+    // in two-point contact, its flange-side point carrying part of the load.
+    let lead = &out[0].right;
+    assert!(
+        0.0 < lead.flange_load && lead.flange_load < lead.q,
+        "leading outer wheel: flange-side load {} of Q = {}",
+        lead.flange_load,
+        lead.q
+    );
     let mut moment = 0.0;
     for (k, o) in out.iter().enumerate() {
         let row = t.eval(x[asm.wheelsets[k].iy]).row;
@@ -602,9 +613,12 @@ fn weight_transfer_balances_with_profile_levers() {
     let a = v * v * kappa;
     let expected = -(h * 18000.0 + m.reference_radius(0) * 2500.0) * a;
     eprintln!(
-        "S1002/UIC60: y = {:.3}, {:.3} mm; Σ roll moment {moment:.1} N·m, expected {expected:.1}",
+        "S1002/UIC60: y = {:.3}, {:.3} mm; Σ roll moment {moment:.1} N·m, expected {expected:.1} ({:.1e} relative); flange-side load {:.0} of {:.0} N",
         x[0] * 1e3,
-        x[asm.wheelsets[1].iy] * 1e3
+        x[asm.wheelsets[1].iy] * 1e3,
+        moment / expected - 1.0,
+        lead.flange_load,
+        lead.q
     );
-    assert!((moment / expected - 1.0).abs() < 1e-3, "{moment} vs {expected}");
+    assert!((moment / expected - 1.0).abs() < 1e-5, "{moment} vs {expected}");
 }
