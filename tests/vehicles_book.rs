@@ -5,6 +5,7 @@
 
 use nalgebra::Complex;
 use railfmu::dynamics::{LinearModel, eigen, stability};
+use railfmu::simulation::{Simulation, StepOutcome};
 use railfmu::vehicle::{self, Assembly, Description};
 
 fn load(name: &str, settings: &[(&str, f64)]) -> Description {
@@ -628,11 +629,16 @@ fn manchester_coach_wheel_rail_parameters_come_from_the_profiles() {
 }
 
 /// Manchester coach: stable at 30 m/s (linear model), and the first
-/// bifurcation above it is bogie hunting at a speed plausible for a passenger
-/// coach with λe = 0.185 (a window, 40-120 m/s: the benchmark publishes no
-/// linear critical speed), with a frequency between the kinematic
-/// frequencies of a rigid bogie (Klingel, as in the tests above) and of a
-/// free wheelset at that speed.
+/// bifurcation above it is bogie hunting. Plausibility: a speed plausible for
+/// a passenger coach with λe = 0.185 (a window, 40-120 m/s: the benchmark
+/// publishes no linear critical speed), with a frequency between the
+/// kinematic frequencies of a rigid bogie (Klingel, as in the tests above)
+/// and of a free wheelset at that speed. Regression: the measured crossings
+/// pinned to ±0.1 m/s, V_B = 76.54 m/s (36.81 rad/s) and the second bogie's
+/// 76.97 m/s (36.96 rad/s), and the speeds either side: no unstable root
+/// 0.1 m/s below V_B, one pair 0.1 m/s above. And time runs either side
+/// (the simulation from wheelset 1 displaced by 1 mm): the motion dies away
+/// at 75 m/s and grows at 78 m/s (peaks over 15-20 s against 5-10 s).
 ///
 /// Also checks that `critical_speeds` (grid from 0.1 m/s) finishes on this
 /// vehicle: nalgebra's unbounded Schur iteration used to loop for ever at
@@ -655,5 +661,250 @@ fn manchester_coach_stable_at_30_and_hunts_at_a_plausible_speed() {
     let w = crossing.value.im.abs();
     assert!(rigid < w && w < free, "ω = {w} rad/s at V_B = {v} m/s, not between {rigid} and {free}");
     assert!(crossing.label.starts_with("wheelset"), "{}", crossing.label);
-    eprintln!("manchester-coach: V_B = {v:.2} m/s, {:.3} Hz, {}", crossing.frequency_hz(), crossing.label);
+    eprintln!(
+        "manchester-coach: V_B = {v:.3} m/s, {:.3} rad/s, {}; then {:?}",
+        w,
+        crossing.label,
+        above_30.iter().map(|b| b.speed).collect::<Vec<_>>()
+    );
+    // Regression values.
+    assert!((v - 76.54).abs() < 0.1, "V_B = {v} m/s, measured 76.54");
+    assert!((w - 36.81).abs() < 0.01, "ω = {w} rad/s at V_B, measured 36.81");
+    assert!(above_30.len() >= 2 && (above_30[1].speed - 76.97).abs() < 0.1, "second crossing {:?}, measured 76.97", above_30.get(1));
+    assert_eq!(stability::unstable_count(&m, v - 0.1), 0);
+    assert_eq!(stability::unstable_count(&m, v + 0.1), 2);
+    // Time runs either side.
+    for (speed, grows) in [(75.0, false), (78.0, true)] {
+        let mut sim = Simulation::new(desc.clone()).unwrap();
+        for (name, value) in [("V", speed), ("wheelset[1].y_start", 1e-3)] {
+            sim.set_real(sim.vr(name).unwrap(), value).unwrap();
+        }
+        sim.initialize().unwrap();
+        let y1 = sim.vr("wheelset[1].y").unwrap();
+        let h = 1e-3;
+        let (mut early, mut late) = (0.0f64, 0.0f64);
+        for k in 0..20000 {
+            assert_eq!(sim.do_step(k as f64 * h, h).unwrap(), StepOutcome::Completed);
+            let t = (k + 1) as f64 * h;
+            let y = sim.get_real(y1).unwrap().abs();
+            if (5.0..10.0).contains(&t) {
+                early = early.max(y);
+            } else if t >= 15.0 {
+                late = late.max(y);
+            }
+        }
+        eprintln!("manchester-coach at {speed} m/s: peak |y1| {early:.3e} m over 5-10 s, {late:.3e} m over 15-20 s");
+        assert_eq!(late > early, grows, "{speed} m/s: {early} then {late}");
+    }
+}
+
+// ---------------------------------------------------------------------------
+// wickens-three-axle: Table 7.2, Table 7.3 to the printed digits
+
+/// A book eigenvalue as printed: real and imaginary part as text ("" for a
+/// real root), so that the resolution of each part is the printed one.
+type Printed = (&'static str, &'static str);
+
+/// Half a unit of the last printed digit of `s` ("−1290" → 0.5, "6.066" → 5e-4).
+fn half_unit(s: &str) -> f64 {
+    let decimals = s.split_once('.').map_or(0, |(_, d)| d.len());
+    0.5 * 10f64.powi(-(decimals as i32))
+}
+
+/// Matches every printed eigenvalue (a complex one stands for its pair) with
+/// its own computed eigenvalue (one-to-one: a maximum bipartite matching, so
+/// two book entries cannot take the same root) whose real and imaginary parts
+/// each round to the printed digits: |Δre|, |Δim| ≤ `units` × half a unit of
+/// the last printed digit (units = 1: the computed value rounds to the book's).
+/// Every computed eigenvalue must be matched. Returns, per book entry (pairs
+/// expanded), the computed value and the larger of |Δre|, |Δim| in units of
+/// the last printed digit.
+fn match_to_printed_digits(what: &str, ev: &[Complex<f64>], book: &[Printed], units: &[f64]) -> Vec<(Complex<f64>, f64)> {
+    let mut targets = Vec::new();
+    for (&(re, im), &u) in book.iter().zip(units) {
+        let (r, i) = (re.parse::<f64>().unwrap(), if im.is_empty() { 0.0 } else { im.parse::<f64>().unwrap() });
+        let (hr, hi) = (u * half_unit(re), if im.is_empty() { 0.0 } else { u * half_unit(im) });
+        targets.push((Complex::new(r, i), hr, hi, (re, im)));
+        if !im.is_empty() {
+            targets.push((Complex::new(r, -i), hr, hi, (re, im)));
+        }
+    }
+    assert_eq!(targets.len(), ev.len(), "{what}: the book lists {} eigenvalues, the model has {}", targets.len(), ev.len());
+    // A real root must be matched by a real computed root (|im| ≤ hi = 0).
+    let fits = |t: usize, e: usize| {
+        let (b, hr, hi, _) = targets[t];
+        (ev[e].re - b.re).abs() <= hr && (ev[e].im - b.im).abs() <= hi.max(1e-9 * b.norm())
+    };
+    // Kuhn's augmenting paths.
+    fn augment(t: usize, fits: &dyn Fn(usize, usize) -> bool, n: usize, seen: &mut [bool], owner: &mut [Option<usize>]) -> bool {
+        for e in 0..n {
+            if fits(t, e) && !seen[e] {
+                seen[e] = true;
+                if owner[e].is_none_or(|o| augment(o, fits, n, seen, owner)) {
+                    owner[e] = Some(t);
+                    return true;
+                }
+            }
+        }
+        false
+    }
+    let mut owner: Vec<Option<usize>> = vec![None; ev.len()];
+    for t in 0..targets.len() {
+        let mut seen = vec![false; ev.len()];
+        if !augment(t, &fits, ev.len(), &mut seen, &mut owner) {
+            let (b, hr, hi, printed) = targets[t];
+            let nearest = ev.iter().min_by(|x, y| (*x - b).norm().total_cmp(&(*y - b).norm())).unwrap();
+            panic!("{what}: book {printed:?} (±{hr:e}, ±{hi:e}) has no root of its own; nearest {nearest}; all {ev:?}");
+        }
+    }
+    let mut out = vec![(Complex::new(0.0, 0.0), 0.0); targets.len()];
+    for (e, t) in owner.iter().enumerate() {
+        let t = t.unwrap();
+        let (b, _, _, (re, im)) = targets[t];
+        let d_re = (ev[e].re - b.re).abs() / (2.0 * half_unit(re));
+        let d_im = if im.is_empty() { 0.0 } else { (ev[e].im - b.im).abs() / (2.0 * half_unit(im)) };
+        out[t] = (ev[e], d_re.max(d_im));
+    }
+    for ((b, _, _, printed), (e, d)) in targets.iter().zip(&out) {
+        if b.im >= 0.0 {
+            eprintln!("{what}: book {printed:?} -> {e:.5} ({d:.2} of the last digit)");
+        }
+    }
+    out
+}
+
+fn three_axle(settings: &[(&str, f64)]) -> LinearModel {
+    model(&load("wickens-three-axle", settings))
+}
+
+/// Table 7.2 (Wickens 2003, three-axle vehicle of Table 7.1 with kt = kyd =
+/// 0.1 MN/m at V = 10 m/s, λ = 0.1143 as fitted, THEORY §7) as printed.
+const TABLE_7_2: [Printed; 13] = [
+    ("-1290", ""),
+    ("-1395", ""),
+    ("-1377", "6.066"),
+    ("-1377", ""),
+    ("-1397", ""),
+    ("-2.406", "9.254"),
+    ("-45.30", ""),
+    ("-2.415", ""),
+    ("-3.468", "2.019"),
+    ("-14.18", ""),
+    ("-2.500", ""),
+    ("-1.796", "5.722"),
+    ("-0.7354", "5.770"),
+];
+
+/// The book's eigenvalue nearest `target` when one printed parameter is set
+/// to `value` (the rest as in `base`).
+fn nearest_with(base: &[(&str, f64)], param: (&str, f64), v: f64, target: Complex<f64>) -> Complex<f64> {
+    let mut set = base.to_vec();
+    set.push(param);
+    let ev = eigen::eigenvalues(&three_axle(&set), v);
+    *ev.iter().min_by(|a, b| (*a - target).norm().total_cmp(&(*b - target).norm())).unwrap()
+}
+
+/// Wickens (2003) Table 7.2 to the printed digits, one-to-one: 15 of the 18
+/// eigenvalues and all 6 wheels-fixed ones round to the printed values.
+/// Three do not, for a reason checked here: they are more sensitive to the
+/// rounding of the book's own printed data than their printed digits. Each
+/// lies between the values the model gives with one Table 7.1 parameter at
+/// the two ends of its rounding interval (half a unit of its last digit),
+/// and is accepted within that interval (plus half a unit of its own digit):
+/// - −1377 ± 6.066i: the imaginary part of a nearly coalescent pair among
+///   the wheelsets' yaw subsidences: f11 = 8.83 ± 0.005 MN moves it from 6.58
+///   to 5.56 (the model gives 6.108; I and f22 move it as much);
+/// - −2.500: λ = 0.1143 ± 0.00005 (fitted, THEORY §7) moves it −2.4999 to
+///   −2.5024 (model −2.5011);
+/// - −0.7354 (the real part of the steering pair): f11 moves it −0.73610 to
+///   −0.73522 (model −0.73566).
+#[test]
+fn three_axle_reproduces_table_7_2_to_the_printed_digits() {
+    let base = [("kt", 0.1e6), ("kyd", 0.1e6)];
+    let m = three_axle(&base);
+    let ev = eigen::eigenvalues(&m, 10.0);
+    // (entry of TABLE_7_2, parameter, its rounding interval)
+    let sensitive: [(usize, &str, f64, f64); 3] =
+        [(2, "f11", 8.825e6, 8.835e6), (10, "lambda", 0.11425, 0.11435), (12, "f11", 8.825e6, 8.835e6)];
+    let mut units = vec![1.0; TABLE_7_2.len()];
+    for (k, p, lo, hi) in sensitive {
+        let (re, im) = TABLE_7_2[k];
+        let book = Complex::new(re.parse().unwrap(), if im.is_empty() { 0.0 } else { im.parse().unwrap() });
+        let (a, b) = (nearest_with(&base, (p, lo), 10.0, book), nearest_with(&base, (p, hi), 10.0, book));
+        let within = |x: f64, y: f64, t: f64, h: f64| x.min(y) - h <= t && t <= x.max(y) + h;
+        let (hr, hi_) = (half_unit(re), if im.is_empty() { 0.0 } else { half_unit(im) });
+        eprintln!("Table 7.2 {re} ± {im}i: {p} = {lo} gives {a:.5}, {p} = {hi} gives {b:.5}");
+        assert!(
+            within(a.re, b.re, book.re, hr) && within(a.im, b.im, book.im, hi_),
+            "{re} ± {im}i is not within the rounding of {p}: {a}, {b}"
+        );
+        // The tolerance that interval gives, in half units of the printed digit.
+        let spread = |x: f64, y: f64, t: f64, h: f64| ((x - t).abs().max((y - t).abs()) + h) / h;
+        units[k] = spread(a.re, b.re, book.re, hr).max(if im.is_empty() { 1.0 } else { spread(a.im, b.im, book.im, hi_) });
+    }
+    let matched = match_to_printed_digits("Table 7.2, V = 10 m/s", &ev, &TABLE_7_2, &units);
+    // The others round to the printed digits (the matching held them to
+    // half a unit); the three excepted ones do not (else the exception goes).
+    let mut k = 0;
+    for (entry, (_, im)) in TABLE_7_2.iter().enumerate() {
+        if sensitive.iter().any(|s| s.0 == entry) {
+            assert!(matched[k].1 > 0.5, "{:?} now rounds to the printed digits: drop its exception", TABLE_7_2[entry]);
+        }
+        k += if im.is_empty() { 1 } else { 2 };
+    }
+    let wheels_fixed: [Printed; 4] = [("-2.407", "9.244"), ("-48.19", ""), ("-2.415", ""), ("-3.735", "1.828")];
+    match_to_printed_digits("Table 7.2, wheels fixed", &eigen::wheels_fixed_eigenvalues(&m), &wheels_fixed, &[1.0; 4]);
+}
+
+/// Wickens (2003) §7.5, Table 7.3: the vehicle of Table 7.1 with h1 = 3 m.
+/// The book puts V_B at 168.4 m/s; this model (and the independent one of
+/// THEORY §7) at 166.63 m/s, pinned here to ±0.1 m/s (a regression value,
+/// next to the book's: 1 % apart). The gap is the gyroscopic couple
+/// Iy·(V/r0)·φ_y·ẏ, the one term that grows with V: V_B moves by about
+/// 0.16 m/s per kg·m² of Iy (140.4 m/s without it), and a coefficient 4 %
+/// larger (Iy = 260 kg·m²; φ_y = δ0/l instead of δ0/(l − r0·δ0) is 3.1 %)
+/// puts V_B at 168.2 m/s. That is also why Table 7.3 cannot be matched to
+/// its printed digits at V = 168.4 m/s: its roots there belong to the
+/// book's slightly different couple. Checked one-to-one (THEORY reads
+/// "−79.52 ± 47.50i" as −79.52 and ±47.50i) within 2.5e-3 of |λ| (measured
+/// 2.46e-3: the steering pair, 0.11 + 47.48i at 168.4 m/s, whose real part
+/// the book's 0 is the gap). With Iy = 260 kg·m² the large roots come closer
+/// (−176.74, −41.04 ± 269.12i round to the book's) but not all to the
+/// printed digits. The speeds either side of V_B: stable 0.1 m/s below, the
+/// steering pair unstable 0.1 m/s above.
+#[test]
+fn three_axle_h1_3m_bifurcation_and_table_7_3() {
+    let book: [(f64, f64); 12] = [
+        (-41.04, 269.1),
+        (-38.29, 159.7),
+        (-176.7, 0.0),
+        (-147.8, 0.0),
+        (-36.03, 83.43),
+        (-79.52, 0.0),
+        (0.0, 47.50),
+        (-46.98, 0.0),
+        (-2.44, 9.32),
+        (-4.30, 3.68),
+        (-4.64, 0.0),
+        (-2.42, 0.0),
+    ];
+    let vb = |iy: f64| {
+        let m = three_axle(&[("h1", 3.0), ("Iy", iy)]);
+        let b = stability::critical_speeds(&m, 250.0).into_iter().find(|b| b.destabilising).unwrap();
+        (m, b)
+    };
+    let (m, b) = vb(250.0);
+    eprintln!("h1 = 3 m: V_B = {:.3} m/s, {:.4}", b.speed, b.mode.value);
+    assert!((b.speed - 166.63).abs() < 0.1, "V_B {} m/s (regression value 166.63; book 168.4)", b.speed);
+    assert!(b.mode.label.starts_with("wheelset oscillation"), "{}", b.mode.label);
+    assert_eq!(stability::unstable_count(&m, b.speed - 0.1), 0);
+    assert_eq!(stability::unstable_count(&m, b.speed + 0.1), 2);
+    assert!((b.mode.value.im.abs() - 47.30).abs() < 0.01, "steering frequency {} rad/s at V_B (book 47.50 at 168.4)", b.mode.value.im);
+    assert_matches_one_to_one("Table 7.3, V = 168.4 m/s", &eigen::eigenvalues(&m, 168.4), &book, 2.5e-3);
+    let (_, b260) = vb(260.0);
+    eprintln!("Iy = 260 kg·m²: V_B = {:.3} m/s", b260.speed);
+    assert!((b260.speed - 168.24).abs() < 0.1, "V_B {} m/s with Iy = 260", b260.speed);
+    // Without the couple the crossing is far lower.
+    let (_, b0) = vb(0.0);
+    assert!((b0.speed - 140.35).abs() < 0.1, "V_B {} m/s with Iy = 0", b0.speed);
 }
