@@ -99,8 +99,39 @@ fn full_calling_sequence_with_fmu_states_and_reset() {
     assert_eq!(s.get_state(&mut initial), OK);
     assert!(!initial.is_null());
     let first = s.run(0.0, H, 1000, &outs);
-    let y_end = f64::from_bits(first[999][0]);
-    assert!(y_end.is_finite() && y_end.abs() < 0.003, "y(1 s) = {y_end}");
+    // The library wraps railfmu::simulation: the same calls in-process give
+    // the same numbers (that layer is checked against the eigenvalues in
+    // tests/simulation.rs and tests/free_response.rs). Not bit for bit: the
+    // test binary compiles the inlined numerics itself (measured: equal to
+    // 2.0e-13 relative from step 10 on); 1e-10 relative, 1e-15 absolute.
+    let mut sim = railfmu::simulation::Simulation::new(railfmu::vehicle::load("wickens-three-axle").unwrap()).unwrap();
+    sim.setup_experiment(None, 0.0).unwrap();
+    sim.set_real(y_start, 0.003).unwrap();
+    sim.initialize().unwrap();
+    let in_process: Vec<Vec<u64>> = (0..1000)
+        .map(|k| {
+            assert_eq!(sim.do_step(k as f64 * H, H).unwrap(), railfmu::simulation::StepOutcome::Completed);
+            outs.iter().map(|&vr| sim.get_real(vr).unwrap().to_bits()).collect()
+        })
+        .collect();
+    for (k, (a, b)) in first.iter().zip(&in_process).enumerate() {
+        for (&a, &b) in a.iter().zip(b) {
+            let (a, b) = (f64::from_bits(a), f64::from_bits(b));
+            assert!((a - b).abs() <= 1e-10 * a.abs().max(b.abs()) + 1e-15, "step {k}: FMU {a} vs in-process {b}");
+        }
+    }
+    // Damped: the vehicle is stable at its 30 m/s (least-damped eigenvalue
+    // σ = −2.40 1/s), and the motion decays at least as fast as that mode:
+    // the peak of |y1| over the last 0.25 s is below the first 0.25 s's
+    // times e^(0.75·σ) = 0.165 (measured 0.104: the faster modes have gone).
+    let margin = {
+        let d = railfmu::vehicle::load("wickens-three-axle").unwrap();
+        railfmu::dynamics::eigen::least_damped(&railfmu::dynamics::LinearModel::new(&railfmu::vehicle::Assembly::new(&d).unwrap()), 30.0).re
+    };
+    let peak = |r: std::ops::Range<usize>| first[r].iter().map(|v| f64::from_bits(v[0]).abs()).fold(0.0, f64::max);
+    let (early, late) = (peak(0..250), peak(750..1000));
+    eprintln!("three-axle at 30 m/s: least-damped σ = {margin} 1/s; peak |y1| {early:e} m over 0-0.25 s, {late:e} m over 0.75-1 s");
+    assert!(margin < 0.0 && late < early * (0.75 * margin).exp(), "σ = {margin}: peaks {early} then {late}");
     let (st, t_last) = s.real_status(LAST_SUCCESSFUL_TIME);
     assert_eq!(st, OK);
     assert!((t_last - 1.0).abs() < 1e-12, "{t_last}");
