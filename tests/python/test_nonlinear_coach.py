@@ -3,10 +3,14 @@ coach, nonlinear model, profiles from data/profiles) exported as an
 FMU, run through a curve and over an irregular track from fmpy, and its
 nonlinear critical speed found with one command.
 
-Independent checks: on a steady curve the car body's lateral acceleration in
-the track plane is the uncompensated acceleration V²/R − g·φ0 (the only
-lateral force on the body is the suspension's, which carries exactly that in
-the steady state), and the axle forces add up to the vehicle's mass times it."""
+Independent check: on a steady curve the axle forces ΣY, which the model
+computes from creepages, contact angles and wheel loads, add up to the
+uncompensated centrifugal force of the whole vehicle, −M·(V²/R − g·φ0), with
+M the masses of body, frames and wheelsets (in the steady state nothing
+accelerates relative to the track, and the suspension forces are internal),
+to 2e-3 over the last 2 s (measured 5.1e-4: 6 s after the ramp the bogies
+still settle). body.ay (the output ÿ + V²κ − g·φ0) is compared with the same
+V²/R − g·φ0: in the steady state that checks its curve and cant terms only."""
 import json
 import pathlib
 
@@ -44,8 +48,11 @@ def test_coach_runs_a_curve_with_cant_deficiency(export):
     # the uncompensated centrifugal force of the whole vehicle: body 32 t,
     # two frames 2.615 t, four wheelsets 1.813 t (the coach's data).
     mass = 32000 + 2 * 2615 + 4 * 1813
-    sum_y = sum(res[f"wheelset[{k}].sumY"][-1] for k in range(1, 5))
-    assert abs(sum_y + mass * expected) < 0.03 * mass * abs(expected), (sum_y, -mass * expected)
+    steady = res["time"] >= t_end - 2.0
+    sum_y = sum(res[f"wheelset[{k}].sumY"][steady] for k in range(1, 5))
+    err = np.abs(sum_y / (-mass * expected) - 1.0).max()
+    print(f"ΣY {sum_y.min():.1f}..{sum_y.max():.1f} N, −M·a = {-mass * expected:.1f} N, worst {err:.2e} relative")
+    assert err < 2e-3, (sum_y.min(), sum_y.max(), -mass * expected)
     yq = max(abs(res["wheelset[1].left.YQ"]).max(), abs(res["wheelset[1].right.YQ"]).max())
     assert yq < 0.8, yq  # far from Nadal's limit on a gentle curve
 
