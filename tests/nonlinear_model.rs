@@ -569,7 +569,8 @@ fn wheel_lift_is_reported_by_validity() {
 /// bodies share the load between the axles), and Q_L + Q_R = W per axle.
 /// Shen–Hedrick–Elkins creep, R = 800 m at 20 m/s: the leading wheelset
 /// settles at −5.0 mm, in the two-point band of its outer wheel (asserted:
-/// the flange-side point carries part of that wheel's load). Tolerance 1e-5
+/// the flange-side point carries part of that wheel's load, the inner wheel
+/// one point). Tolerance 1e-5
 /// (measured 2.1e-6; the residual rates of the settled state are < 1e-4).
 #[test]
 fn weight_transfer_balances_with_profile_levers() {
@@ -596,8 +597,11 @@ fn weight_transfer_balances_with_profile_levers() {
     m.outputs(&x, &inp, &mut out);
     let t = m.table().unwrap();
     // The band the test is about: the leading wheelset's outer (right) wheel
-    // in two-point contact, its flange-side point carrying part of the load.
+    // in two-point contact, its flange-side point carrying part of the load,
+    // and its inner wheel on one point. (Near the centre S1002/UIC60 1:40
+    // has two points on both wheels: the trailing wheelset at −0.12 mm.)
     let lead = &out[0].right;
+    assert_eq!(out[0].left.flange_load, 0.0, "leading inner wheel on one point");
     assert!(
         0.0 < lead.flange_load && lead.flange_load < lead.q,
         "leading outer wheel: flange-side load {} of Q = {}",
