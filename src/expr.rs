@@ -6,6 +6,10 @@
 //! the usual one: numbers (`1.2e6`), names (`ky1`, `f_11`), `+ - * / ^`,
 //! unary minus and parentheses.
 //!
+//! The nesting is bounded by [`MAX_EXPRESSION_DEPTH`] (parentheses, signs,
+//! powers and the operands of a chain of `+ - * /` each count one level), so
+//! that neither reading nor evaluating an expression can exhaust the stack.
+//!
 //! ```
 //! use railfmu::expr::Expr;
 //! let e = Expr::parse("2*hstar - h1").unwrap();
@@ -13,6 +17,7 @@
 //! assert_eq!(v, 5.25);
 //! ```
 
+use crate::limits::MAX_EXPRESSION_DEPTH;
 use std::fmt;
 
 /// A parsed expression.
@@ -59,6 +64,16 @@ pub enum ExprError {
     /// The expression names a parameter that does not exist.
     #[error("unknown parameter '{0}'")]
     UnknownName(String),
+    /// The expression nests deeper than [`MAX_EXPRESSION_DEPTH`] levels.
+    #[error(
+        "expression nested deeper than {limit} levels at character {pos} (limits::MAX_EXPRESSION_DEPTH: each parenthesis, sign, power and each operand of a chain of + - * / is one level)"
+    )]
+    TooDeep {
+        /// The limit, [`MAX_EXPRESSION_DEPTH`].
+        limit: usize,
+        /// 0-based character position where the limit was passed.
+        pos: usize,
+    },
     /// The result is NaN or infinite (e.g. a division by zero).
     #[error("expression does not give a finite number")]
     NotFinite,
@@ -67,8 +82,8 @@ pub enum ExprError {
 impl Expr {
     /// Parses `text`.
     pub fn parse(text: &str) -> Result<Expr, ExprError> {
-        let mut p = Parser { s: text.as_bytes(), pos: 0, text };
-        let e = p.sum()?;
+        let mut p = Parser { s: text.as_bytes(), pos: 0, text, nesting: 0 };
+        let (e, _) = p.sum()?;
         p.skip_ws();
         if p.pos != p.s.len() {
             return Err(p.err("unexpected character"));
@@ -136,15 +151,52 @@ impl fmt::Display for Expr {
     }
 }
 
+/// The longest expression text quoted in a syntax error, characters.
+const QUOTE_CHARS: usize = 200;
+
+/// A recursive-descent parser. Every function returns the node with the
+/// depth of its tree; `nesting` counts the parser's own recursion
+/// (parentheses, signs, powers). Both stay within [`MAX_EXPRESSION_DEPTH`].
 struct Parser<'a> {
     s: &'a [u8],
     pos: usize,
     text: &'a str,
+    nesting: usize,
 }
+
+/// A parsed node and the depth of its tree (1 for a leaf).
+type Node = (Expr, usize);
 
 impl Parser<'_> {
     fn err(&self, reason: &str) -> ExprError {
-        ExprError::Syntax { text: self.text.to_string(), reason: reason.to_string(), pos: self.pos }
+        let text = match self.text.char_indices().nth(QUOTE_CHARS) {
+            Some((cut, _)) => format!("{}…", &self.text[..cut]),
+            None => self.text.to_string(),
+        };
+        ExprError::Syntax { text, reason: reason.to_string(), pos: self.pos }
+    }
+
+    fn too_deep(&self) -> ExprError {
+        ExprError::TooDeep { limit: MAX_EXPRESSION_DEPTH, pos: self.pos }
+    }
+
+    /// One level deeper in the parser's recursion.
+    fn enter(&mut self) -> Result<(), ExprError> {
+        self.nesting += 1;
+        if self.nesting > MAX_EXPRESSION_DEPTH { Err(self.too_deep()) } else { Ok(()) }
+    }
+
+    fn leave(&mut self) {
+        self.nesting -= 1;
+    }
+
+    /// `l op r` with its depth, refused beyond the limit.
+    fn binary(&self, (l, dl): Node, op: Op, (r, dr): Node) -> Result<Node, ExprError> {
+        let depth = 1 + dl.max(dr);
+        if depth > MAX_EXPRESSION_DEPTH {
+            return Err(self.too_deep());
+        }
+        Ok((Expr::Bin(Box::new(l), op, Box::new(r)), depth))
     }
 
     fn skip_ws(&mut self) {
@@ -159,60 +211,69 @@ impl Parser<'_> {
     }
 
     // sum := product (('+'|'-') product)*
-    fn sum(&mut self) -> Result<Expr, ExprError> {
+    fn sum(&mut self) -> Result<Node, ExprError> {
         let mut e = self.product()?;
         while let Some(c @ (b'+' | b'-')) = self.peek() {
             self.pos += 1;
             let r = self.product()?;
             let op = if c == b'+' { Op::Add } else { Op::Sub };
-            e = Expr::Bin(Box::new(e), op, Box::new(r));
+            e = self.binary(e, op, r)?;
         }
         Ok(e)
     }
 
     // product := unary (('*'|'/') unary)*
-    fn product(&mut self) -> Result<Expr, ExprError> {
+    fn product(&mut self) -> Result<Node, ExprError> {
         let mut e = self.unary()?;
         while let Some(c @ (b'*' | b'/')) = self.peek() {
             self.pos += 1;
             let r = self.unary()?;
             let op = if c == b'*' { Op::Mul } else { Op::Div };
-            e = Expr::Bin(Box::new(e), op, Box::new(r));
+            e = self.binary(e, op, r)?;
         }
         Ok(e)
     }
 
     // unary := '-' unary | '+' unary | power
-    fn unary(&mut self) -> Result<Expr, ExprError> {
+    fn unary(&mut self) -> Result<Node, ExprError> {
         match self.peek() {
-            Some(b'-') => {
+            Some(c @ (b'-' | b'+')) => {
                 self.pos += 1;
-                Ok(Expr::Neg(Box::new(self.unary()?)))
-            }
-            Some(b'+') => {
-                self.pos += 1;
-                self.unary()
+                self.enter()?;
+                let (e, d) = self.unary()?;
+                self.leave();
+                if c == b'+' {
+                    return Ok((e, d));
+                }
+                if d + 1 > MAX_EXPRESSION_DEPTH {
+                    return Err(self.too_deep());
+                }
+                Ok((Expr::Neg(Box::new(e)), d + 1))
             }
             _ => self.power(),
         }
     }
 
     // power := atom ('^' unary)?   (right associative)
-    fn power(&mut self) -> Result<Expr, ExprError> {
+    fn power(&mut self) -> Result<Node, ExprError> {
         let base = self.atom()?;
         if self.peek() == Some(b'^') {
             self.pos += 1;
+            self.enter()?;
             let exp = self.unary()?;
-            return Ok(Expr::Bin(Box::new(base), Op::Pow, Box::new(exp)));
+            self.leave();
+            return self.binary(base, Op::Pow, exp);
         }
         Ok(base)
     }
 
-    fn atom(&mut self) -> Result<Expr, ExprError> {
+    fn atom(&mut self) -> Result<Node, ExprError> {
         match self.peek() {
             Some(b'(') => {
                 self.pos += 1;
+                self.enter()?;
                 let e = self.sum()?;
+                self.leave();
                 if self.peek() != Some(b')') {
                     return Err(self.err("expected ')'"));
                 }
@@ -231,7 +292,7 @@ impl Parser<'_> {
                     }
                 }
                 let t = &self.text[start..self.pos];
-                t.parse::<f64>().map(Expr::Num).map_err(|_| {
+                t.parse::<f64>().map(|v| (Expr::Num(v), 1)).map_err(|_| {
                     self.pos = start;
                     self.err("malformed number")
                 })
@@ -241,7 +302,7 @@ impl Parser<'_> {
                 while self.pos < self.s.len() && (self.s[self.pos].is_ascii_alphanumeric() || self.s[self.pos] == b'_') {
                     self.pos += 1;
                 }
-                Ok(Expr::Name(self.text[start..self.pos].to_string()))
+                Ok((Expr::Name(self.text[start..self.pos].to_string()), 1))
             }
             Some(_) => Err(self.err("expected a number, a name or '('")),
             None => Err(self.err("unexpected end")),
@@ -277,5 +338,38 @@ mod tests {
         assert_eq!(e.eval(&|_| None), Err(ExprError::UnknownName("b".into())));
         assert_eq!(Expr::parse("1/0").unwrap().eval(&|_| None), Err(ExprError::NotFinite));
         assert_eq!(Expr::parse("a*b + a").unwrap().names(), vec!["a", "b", "a"]);
+    }
+
+    /// The limit is exact: 256 levels read (and give the value counted by
+    /// hand), 257 are refused with the limit named; 30 000 parentheses (the
+    /// input that used to overflow the stack) are refused just as quickly.
+    #[test]
+    fn nesting_is_bounded_at_the_limit() {
+        let parens = |n: usize| format!("{}a{}", "(".repeat(n), ")".repeat(n));
+        // n parentheses nest n levels below the sum at the top.
+        assert_eq!(ev(&parens(MAX_EXPRESSION_DEPTH)), 2.0);
+        assert!(matches!(Expr::parse(&parens(MAX_EXPRESSION_DEPTH + 1)), Err(ExprError::TooDeep { limit: 256, .. })));
+        assert!(matches!(Expr::parse(&parens(30_000)), Err(ExprError::TooDeep { .. })));
+        // A chain of n operands is a tree n deep: 256 ones sum to 256.
+        let sum = |n: usize| vec!["1"; n].join(" + ");
+        assert_eq!(ev(&sum(MAX_EXPRESSION_DEPTH)), 256.0);
+        assert!(matches!(Expr::parse(&sum(MAX_EXPRESSION_DEPTH + 1)), Err(ExprError::TooDeep { .. })));
+        assert!(matches!(Expr::parse(&sum(200_000)), Err(ExprError::TooDeep { .. })));
+        // Signs and powers nest too: (−1)^k by hand.
+        assert_eq!(ev(&format!("{}a", "-".repeat(MAX_EXPRESSION_DEPTH - 1))), -2.0);
+        assert!(matches!(Expr::parse(&"-".repeat(100_000)), Err(ExprError::TooDeep { .. })));
+        assert!(matches!(Expr::parse(&vec!["1"; 100_000].join("^")), Err(ExprError::TooDeep { .. })));
+        let msg = Expr::parse(&parens(300)).unwrap_err().to_string();
+        assert!(msg.contains("nested deeper than 256 levels"), "{msg}");
+    }
+
+    /// A syntax error quotes at most the first 200 characters of the text.
+    #[test]
+    fn long_texts_are_quoted_shortened() {
+        let text = format!("{} +", "1 + ".repeat(100));
+        match Expr::parse(&text) {
+            Err(ExprError::Syntax { text: quoted, .. }) => assert_eq!(quoted.chars().count(), QUOTE_CHARS + 1),
+            other => panic!("{other:?}"),
+        }
     }
 }

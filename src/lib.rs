@@ -14,6 +14,9 @@
 //! | [`fmi`] | the FMI 2.0 co-simulation C ABI over a [`simulation::Simulation`] |
 //! | [`export`] | modelDescription.xml, GUID, FMU packaging |
 //!
+//! [`limits`] holds the bounds on every input: file sizes, counts, depths,
+//! physical ranges of a vehicle's numbers and of the FMU's inputs.
+//!
 //! All quantities are SI: m, rad, s, kg, N.
 
 pub mod contact;
@@ -21,6 +24,7 @@ pub mod dynamics;
 pub mod export;
 pub mod expr;
 pub mod fmi;
+pub mod limits;
 pub mod simulation;
 pub mod track;
 pub mod vehicle;

@@ -1,6 +1,7 @@
 //! Options shared by the commands that take a vehicle.
 
 use railfmu::dynamics::LinearModel;
+use railfmu::limits;
 use railfmu::vehicle::{self, Assembly, Description, Direction, VehicleError};
 
 /// `VEHICLE [--set NAME=VALUE]… [--reverse]`.
@@ -89,13 +90,19 @@ impl VehicleArgs {
     /// Description, assembly and linear model.
     pub fn model(&self) -> Result<(Description, Assembly, LinearModel), VehicleError> {
         let d = self.load()?;
-        let asm = Assembly::new(&d)?;
+        let asm = d.assemble()?;
         let m = LinearModel::new(&asm);
         Ok((d, asm, m))
     }
 }
 
-/// Checks a speed option.
+/// Checks a speed option: a finite speed within the range every analysis and
+/// the FMU accept, [`limits::MIN_SPEED`] to [`limits::MAX_SPEED`] m/s.
 pub fn check_speed(name: &str, v: f64) -> Result<f64, String> {
-    if v.is_finite() && v > 0.0 { Ok(v) } else { Err(format!("{name} {v}: must be a speed > 0 m/s")) }
+    let (lo, hi) = (limits::MIN_SPEED, limits::MAX_SPEED);
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!("{name} {v}: must be a speed > 0 m/s, from {lo} to {hi} m/s (limits::MIN_SPEED, limits::MAX_SPEED)"))
+    }
 }

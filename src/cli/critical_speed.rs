@@ -21,7 +21,8 @@ pub struct Args {
 pub fn run(args: &Args) -> CliResult {
     let (desc, _, model) = args.vehicle.model()?;
     let vmax = check_speed("--vmax", args.vmax)?;
-    let b = stability::critical_speeds(&model, vmax);
+    // A failed eigenvalue problem is an error, never "no bifurcation".
+    let b = stability::try_critical_speeds(&model, vmax)?;
     let rows: Vec<serde_json::Value> = b
         .iter()
         .map(|b| {

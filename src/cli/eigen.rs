@@ -20,12 +20,13 @@ pub struct Args {
     pub json: bool,
 }
 
-/// Runs the command.
+/// Runs the command. An eigenvalue problem that fails (extreme numbers) is
+/// an error: no NaN is printed as a result.
 pub fn run(args: &Args) -> CliResult {
     let (desc, _asm, model) = args.vehicle.model()?;
     let speed = check_speed("--speed", args.speed.unwrap_or(desc.speed))?;
     let modes: Vec<serde_json::Value> = if args.wheels_fixed {
-        eigen::wheels_fixed_eigenvalues(&model)
+        eigen::try_wheels_fixed_eigenvalues(&model)?
             .iter()
             .map(|e| {
                 let w = e.norm();
@@ -34,7 +35,7 @@ pub fn run(args: &Args) -> CliResult {
             })
             .collect()
     } else {
-        stability::modes(&model, speed, false)
+        stability::try_modes(&model, speed, false)?
             .iter()
             .map(|m| {
                 let vector: Vec<serde_json::Value> = model

@@ -39,7 +39,7 @@ pub fn run(args: &Args) -> CliResult {
         return Err("need --from < --to and --steps >= 2".into());
     }
     let speeds: Vec<f64> = (0..args.steps).map(|k| v0 + (v1 - v0) * k as f64 / (args.steps - 1) as f64).collect();
-    let branches = stability::root_locus(&model, &speeds);
+    let branches = stability::try_root_locus(&model, &speeds)?;
     if args.json {
         let b: Vec<serde_json::Value> =
             branches.iter().map(|b| serde_json::json!(b.iter().map(|e| [e.re, e.im]).collect::<Vec<_>>())).collect();

@@ -4,7 +4,6 @@ use super::CliResult;
 use super::common::{VehicleArgs, check_speed};
 use plotters::prelude::*;
 use railfmu::dynamics::{LinearModel, stability};
-use railfmu::vehicle::Assembly;
 use rayon::prelude::*;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -58,17 +57,17 @@ fn parse_axis(opt: &str, s: &str) -> Result<Axis, String> {
     Ok(Axis { name: name.trim().to_string(), values: (0..n).map(|k| lo + (hi - lo) * k as f64 / (n - 1) as f64).collect() })
 }
 
-/// Stability class at one speed.
-fn classify(model: &LinearModel, v: f64) -> char {
-    let ev = railfmu::dynamics::eigen::matrix_eigenvalues(&model.state_matrix(v));
+/// Stability class at one speed (an error where the eigenvalues cannot be had).
+fn classify(model: &LinearModel, v: f64) -> Result<char, railfmu::dynamics::eigen::EigenError> {
+    let ev = railfmu::dynamics::eigen::try_eigenvalues(model, v)?;
     let unstable: Vec<_> = ev.iter().filter(|e| e.re > 0.0).collect();
-    if unstable.is_empty() {
+    Ok(if unstable.is_empty() {
         'S'
     } else if unstable.iter().any(|e| e.im.abs() < 1e-9 * e.norm().max(1e-12)) {
         'D'
     } else {
         'O'
-    }
+    })
 }
 
 /// Runs the command.
@@ -103,12 +102,14 @@ pub fn run(args: &Args) -> CliResult {
             let mut d = base.clone();
             d.set(&ax.name, ax.values[i]).map_err(|e| e.to_string())?;
             d.set(&ay.name, ay.values[j]).map_err(|e| e.to_string())?;
-            let asm = Assembly::new(&d).map_err(|e| e.to_string())?;
+            let asm = d.assemble().map_err(|e| e.to_string())?;
             let model = LinearModel::new(&asm);
+            let cell = |e: railfmu::dynamics::eigen::EigenError| format!("{}={}, {}={}: {e}", ax.name, ax.values[i], ay.name, ay.values[j]);
             let r = match speed {
-                Some(v) => (classify(&model, v), f64::NAN),
+                Some(v) => (classify(&model, v).map_err(cell)?, f64::NAN),
                 None => {
-                    let vb = stability::critical_speeds(&model, vmax).into_iter().find(|b| b.destabilising).map(|b| b.speed);
+                    let b = stability::try_critical_speeds(&model, vmax).map_err(cell)?;
+                    let vb = b.into_iter().find(|b| b.destabilising).map(|b| b.speed);
                     (' ', vb.unwrap_or(f64::INFINITY))
                 }
             };

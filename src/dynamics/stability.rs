@@ -12,6 +12,7 @@
 //! assert!((b[0].speed - 48.65).abs() < 0.1); // Wickens §7.4: 48.7 m/s
 //! ```
 
+use super::eigen::{EigenError, matrix_eigenvalues, try_matrix_eigenvalues};
 use super::linear::LinearModel;
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -42,9 +43,22 @@ impl Mode {
 /// Eigenvalues with eigenvectors and labels at speed `v`, least damped last;
 /// of each complex pair only the one with positive imaginary part is kept
 /// when `pairs_once`.
+/// (NaN modes where the eigenvalue problem fails: see [`try_modes`]).
 pub fn modes(model: &LinearModel, v: f64, pairs_once: bool) -> Vec<Mode> {
     let s = model.state_matrix(v);
-    let mut ev: Vec<Complex<f64>> = super::eigen::matrix_eigenvalues(&s);
+    let ev = matrix_eigenvalues(&s);
+    modes_of(model, &s, ev, pairs_once)
+}
+
+/// [`modes`], or why there are none (the error names the speed).
+pub fn try_modes(model: &LinearModel, v: f64, pairs_once: bool) -> Result<Vec<Mode>, EigenError> {
+    let s = model.state_matrix(v);
+    let ev = try_matrix_eigenvalues(&s).map_err(|e| e.at_speed(v))?;
+    Ok(modes_of(model, &s, ev, pairs_once))
+}
+
+/// The modes of the first-order matrix `s` with eigenvalues `ev`.
+fn modes_of(model: &LinearModel, s: &DMatrix<f64>, mut ev: Vec<Complex<f64>>, pairs_once: bool) -> Vec<Mode> {
     ev.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
     let sc = s.map(|x| Complex::new(x, 0.0));
     ev.into_iter()
@@ -150,18 +164,33 @@ pub struct Bifurcation {
 /// Resolution of the bisection, m/s.
 pub const SPEED_RESOLUTION: f64 = 0.01;
 
-/// Number of eigenvalues with positive real part (a complex pair counts 2).
+/// Number of eigenvalues with positive real part (a complex pair counts 2;
+/// NaN eigenvalues, see [`try_unstable_count`], count as stable).
 pub fn unstable_count(model: &LinearModel, v: f64) -> usize {
-    super::eigen::matrix_eigenvalues(&model.state_matrix(v)).iter().filter(|e| e.re > 0.0).count()
+    matrix_eigenvalues(&model.state_matrix(v)).iter().filter(|e| e.re > 0.0).count()
+}
+
+/// [`unstable_count`], or why the eigenvalues cannot be had at `v`.
+pub fn try_unstable_count(model: &LinearModel, v: f64) -> Result<usize, EigenError> {
+    let ev = try_matrix_eigenvalues(&model.state_matrix(v)).map_err(|e| e.at_speed(v))?;
+    Ok(ev.iter().filter(|e| e.re > 0.0).count())
 }
 
 /// Every speed in (0, `vmax`] where the count of unstable eigenvalues
-/// changes, found on a grid and bisected to 0.01 m/s.
+/// changes, found on a grid and bisected to 0.01 m/s. Empty where an
+/// eigenvalue problem fails: [`try_critical_speeds`] says why.
 pub fn critical_speeds(model: &LinearModel, vmax: f64) -> Vec<Bifurcation> {
+    try_critical_speeds(model, vmax).unwrap_or_default()
+}
+
+/// [`critical_speeds`], or the first speed whose eigenvalue problem fails
+/// (a NaN never passes as "no bifurcation").
+pub fn try_critical_speeds(model: &LinearModel, vmax: f64) -> Result<Vec<Bifurcation>, EigenError> {
+    let unstable_count = try_unstable_count;
     let vmin = (vmax * 1e-3).min(0.1);
     let steps = 400usize;
     let grid: Vec<f64> = (0..=steps).map(|k| vmin + (vmax - vmin) * k as f64 / steps as f64).collect();
-    let counts: Vec<usize> = grid.iter().map(|&v| unstable_count(model, v)).collect();
+    let counts: Vec<usize> = grid.iter().map(|&v| unstable_count(model, v)).collect::<Result<_, _>>()?;
     let mut out = Vec::new();
     for k in 0..steps {
         if counts[k] == counts[k + 1] {
@@ -171,10 +200,10 @@ pub fn critical_speeds(model: &LinearModel, vmax: f64) -> Vec<Bifurcation> {
         let c_lo = counts[k];
         while hi - lo > SPEED_RESOLUTION / 2.0 {
             let mid = 0.5 * (lo + hi);
-            if unstable_count(model, mid) == c_lo { lo = mid } else { hi = mid }
+            if unstable_count(model, mid)? == c_lo { lo = mid } else { hi = mid }
         }
         let speed = 0.5 * (lo + hi);
-        let all = modes(model, speed, true);
+        let all = try_modes(model, speed, true)?;
         let mode = all.into_iter().min_by(|a, b| a.value.re.abs().total_cmp(&b.value.re.abs())).expect("a vehicle has modes");
         let kind = if mode.value.im.abs() > 1e-6 * mode.value.norm().max(1e-9) {
             BifurcationKind::Oscillatory
@@ -183,16 +212,31 @@ pub fn critical_speeds(model: &LinearModel, vmax: f64) -> Vec<Bifurcation> {
         };
         out.push(Bifurcation { speed, kind, destabilising: counts[k + 1] > counts[k], mode });
     }
-    out
+    Ok(out)
 }
 
 /// Eigenvalues over a speed range, each branch followed by continuity
 /// (matched to its nearest predecessor, then the unmatched), not re-sorted.
 /// Returns `(speeds, branches)` where `branches[j][k]` is branch j at speed k.
+/// NaN where an eigenvalue problem fails (see [`try_root_locus`]).
 pub fn root_locus(model: &LinearModel, speeds: &[f64]) -> Vec<Vec<Complex<f64>>> {
+    let eig = |v: f64| -> Result<_, EigenError> { Ok(matrix_eigenvalues(&model.state_matrix(v))) };
+    track_branches(speeds, eig).expect("the NaN-filling solver never fails")
+}
+
+/// [`root_locus`], or the first speed whose eigenvalue problem fails.
+pub fn try_root_locus(model: &LinearModel, speeds: &[f64]) -> Result<Vec<Vec<Complex<f64>>>, EigenError> {
+    track_branches(speeds, |v| try_matrix_eigenvalues(&model.state_matrix(v)).map_err(|e| e.at_speed(v)))
+}
+
+/// Follows the eigenvalues `eig(v)` over `speeds` by continuity.
+fn track_branches(
+    speeds: &[f64],
+    eig: impl Fn(f64) -> Result<Vec<Complex<f64>>, EigenError>,
+) -> Result<Vec<Vec<Complex<f64>>>, EigenError> {
     let mut branches: Vec<Vec<Complex<f64>>> = Vec::new();
     for (k, &v) in speeds.iter().enumerate() {
-        let ev: Vec<Complex<f64>> = super::eigen::matrix_eigenvalues(&model.state_matrix(v));
+        let ev: Vec<Complex<f64>> = eig(v)?;
         if k == 0 {
             branches = ev.into_iter().map(|e| vec![e]).collect();
             continue;
@@ -221,7 +265,7 @@ pub fn root_locus(model: &LinearModel, speeds: &[f64]) -> Vec<Vec<Complex<f64>>>
             b.push(ev[assign[j]]);
         }
     }
-    branches
+    Ok(branches)
 }
 
 #[cfg(test)]

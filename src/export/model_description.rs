@@ -127,6 +127,12 @@ pub fn model_description(desc: &Description, vars: &[Variable], guid: &str) -> S
                 if !v.unit.is_empty() {
                     real.push_attribute(("unit", v.unit.as_str()));
                 }
+                // The valid range: fmi2SetReal refuses a value outside it.
+                for (attr, bound) in [("min", v.min), ("max", v.max)] {
+                    if let Some(b) = bound {
+                        real.push_attribute((attr, fmt_f64(b).as_str()));
+                    }
+                }
                 real
             }
             // A Boolean has no unit; its start (inputs and parameters

@@ -229,7 +229,15 @@ impl Instance {
         let given = args.guid.ok_or(InstantiateError::Null("fmuGUID"))?.to_string_lossy();
         let location = args.resource_location.ok_or(InstantiateError::Null("fmuResourceLocation"))?;
         let path = file_uri_to_path(location.to_bytes())?.join(RESOURCE_FILE);
-        let text = std::fs::read_to_string(&path).map_err(|error| InstantiateError::Read { path: path.clone(), error })?;
+        // Bounded: the resources may come from anyone.
+        let limit = crate::limits::MAX_VEHICLE_FILE_BYTES;
+        let text = crate::limits::read_text(&path, limit, "a vehicle file (limits::MAX_VEHICLE_FILE_BYTES)").map_err(|e| {
+            let error = match e {
+                crate::limits::ReadError::Io(error) => error,
+                too_large => std::io::Error::new(std::io::ErrorKind::InvalidData, too_large.to_string()),
+            };
+            InstantiateError::Read { path: path.clone(), error }
+        })?;
         let desc = Description::from_toml(&text, &path.display().to_string())
             .map_err(|error| InstantiateError::Description { path: path.clone(), error })?;
         let actual = desc.guid();
@@ -434,7 +442,8 @@ impl Instance {
         }
     }
 
-    /// fmi2SetReal (all references and values are checked first; if the
+    /// fmi2SetReal (all references and values are checked first, each input
+    /// against its range, the `min` and `max` of modelDescription.xml; if the
     /// simulation then refuses one value, the earlier ones stay set and the
     /// instance is in the error state anyway).
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<fmi2Status, FmiError> {
@@ -444,6 +453,7 @@ impl Instance {
             if !value.is_finite() {
                 return Err(FmiError::NonFinite { name: var.name.clone(), vr, value });
             }
+            Simulation::check_value(var, value)?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             self.sim.set_real(vr, value)?;

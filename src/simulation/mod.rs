@@ -70,6 +70,9 @@ pub enum SimError {
     /// The nonlinear model could not be built (profiles, contact data).
     #[error("nonlinear model: {0}")]
     Nonlinear(String),
+    /// The eigenvalues behind the stability outputs cannot be had.
+    #[error("stability outputs: {0}")]
+    Eigen(#[from] crate::dynamics::eigen::EigenError),
     /// The vehicle file's `[track]` does not give a track.
     #[error("{field}: {message}")]
     Track {
@@ -296,7 +299,8 @@ impl Simulation {
     /// folder, or an FMU's resources). A `[track]` in `desc` is the track,
     /// as if given to [`Simulation::set_track`].
     pub fn new_in(desc: Description, base_dir: &Path) -> Result<Simulation, SimError> {
-        let asm = Assembly::new(&desc)?;
+        // The one validation (counts and physical ranges besides the format).
+        let asm = desc.assemble()?;
         let track = match &desc.track {
             Some(spec) => Some(Arc::new(Track::from_spec(spec, base_dir).map_err(|e| SimError::track(&e, spec))?)),
             None => None,
@@ -417,10 +421,15 @@ impl Simulation {
         }
         match role {
             Role::Acceleration(_) if self.accel_dirty => self.compute_accelerations(),
-            Role::StabilityMargin | Role::StabilityFrequency => self.update_stability(),
+            Role::StabilityMargin | Role::StabilityFrequency => self.update_stability()?,
             _ => {}
         }
-        Ok(self.state.values[vr as usize])
+        let value = self.state.values[vr as usize];
+        if !value.is_finite() {
+            let name = &self.vars[vr as usize].name;
+            return Err(SimError::BadValue { name: name.clone(), message: format!("the output is {value} at t = {} s", self.state.time) });
+        }
+        Ok(value)
     }
 
     /// The value of a Boolean variable (an output computed like the real
@@ -443,28 +452,21 @@ impl Simulation {
     }
 
     /// Sets a real variable. Fixed parameters can be set only before
-    /// [`Simulation::initialize`]; outputs never. The speed V (an input)
-    /// must be finite and > 0; when it changes while the nonlinear model
+    /// [`Simulation::initialize`]; outputs never. An input must lie in its
+    /// range ([`Variable::min`] … [`Variable::max`]: the speed V from
+    /// [`crate::limits::MIN_SPEED`] to [`crate::limits::MAX_SPEED`]); when V changes while the nonlinear model
     /// runs, the wheelsets' spin Ω is kept (their spin deviations from
     /// V/r_ref change instead), so a speed that varies from step to step
     /// is followed through the creep forces.
     pub fn set_real(&mut self, vr: u32, value: f64) -> Result<(), SimError> {
         let var = self.variable(vr, VarType::Real)?;
-        let bad = |m: &str| SimError::BadValue { name: var.name.clone(), message: m.to_string() };
         if var.causality == Causality::Output {
             return Err(SimError::NotSettable(var.name.clone(), "it is an output".into()));
         }
         if var.variability == Variability::Fixed && self.state.initialized {
             return Err(SimError::NotSettable(var.name.clone(), "it is a fixed parameter and initialisation has ended".into()));
         }
-        if var.role == Role::Speed && !(value.is_finite() && value > 0.0) {
-            return Err(bad(&format!(
-                "{value} m/s is not allowed: the speed must be a finite number > 0 m/s (set direction = \"reverse\" in the vehicle file to run backwards)"
-            )));
-        }
-        if !value.is_finite() {
-            return Err(bad(&format!("{value} is not a finite number")));
-        }
+        Self::check_value(var, value)?;
         let role = var.role;
         let old = self.state.values[vr as usize];
         self.state.values[vr as usize] = value;
@@ -481,6 +483,19 @@ impl Simulation {
         }
         self.outputs_dirty = true;
         Ok(())
+    }
+
+    /// Whether `value` may be given to `var`: finite, and for an input
+    /// within its range ([`Variable::min`] … [`Variable::max`]). The error
+    /// names the variable, the value and what is allowed.
+    pub fn check_value(var: &Variable, value: f64) -> Result<(), SimError> {
+        let bad = |m: String| SimError::BadValue { name: var.name.clone(), message: m };
+        if var.role == Role::Speed && !(value.is_finite() && value > 0.0) {
+            return Err(bad(format!(
+                "{value} m/s is not allowed: the speed must be a finite number > 0 m/s (set direction = \"reverse\" in the vehicle file to run backwards)"
+            )));
+        }
+        var.check_range(value).map_err(bad)
     }
 
     /// Sets the tolerance (None: the default of [`Tolerance::default`]) and start time.
@@ -584,8 +599,49 @@ impl Simulation {
                 t + h
             )));
         }
+        Ok(self.complete_step(t, h, v))
+    }
+
+    /// Ends a step whose integration succeeded: a state or an output that is
+    /// not finite ends the run (with the name of the first such variable and
+    /// the time) and leaves the state at the step's start; otherwise the
+    /// state is taken and the outputs are computed at once, so that no step
+    /// completes with a NaN to read.
+    fn complete_step(&mut self, t: f64, h: f64, v: f64) -> StepOutcome {
+        if let Some(i) = self.work.x.iter().position(|x| !x.is_finite()) {
+            return StepOutcome::Terminated(format!(
+                "the state became non-finite ({} = {}) at t = {:.6} s (V = {v} m/s)",
+                self.state_name(i),
+                self.work.x[i],
+                t + h
+            ));
+        }
+        let (time, distance) = (self.state.time, self.state.distance);
         self.finish_step(t, h, v);
-        Ok(StepOutcome::Completed)
+        self.compute_outputs();
+        let bad = self.vars.iter().zip(&self.state.values).find(|(var, x)| var.causality == Causality::Output && !x.is_finite());
+        let Some((var, x)) = bad else {
+            return StepOutcome::Completed;
+        };
+        let reason = format!("the output {} became {x} at t = {:.6} s (V = {v} m/s)", var.name, t + h);
+        // Back to the step's start: the state before the step is in work.x.
+        std::mem::swap(&mut self.state.x, &mut self.work.x);
+        self.state.time = time;
+        self.state.distance = distance;
+        self.outputs_dirty = true;
+        self.accel_dirty = true;
+        StepOutcome::Terminated(reason)
+    }
+
+    /// A name for state component `i`: a coordinate, its rate, or an
+    /// internal state (series spring, spin) by its index.
+    fn state_name(&self, i: usize) -> String {
+        let n = self.model.n;
+        match i {
+            i if i < n => variables::coordinate_variable_name(&self.asm, i),
+            i if i < 2 * n => format!("{}_rate", variables::coordinate_variable_name(&self.asm, i - n)),
+            i => format!("internal state {i}"),
+        }
     }
 
     /// Takes the integrated state and moves time and distance on.
@@ -661,8 +717,7 @@ impl Simulation {
         if let Err(reason) = nl.validity(x, &Inputs { speed: v, mu, wheelsets: wi, actuators: act }) {
             return Ok(StepOutcome::Terminated(format!("at t = {:.6} s the model left its validity: {reason}", t + h)));
         }
-        self.finish_step(t, h, v);
-        Ok(StepOutcome::Completed)
+        Ok(self.complete_step(t, h, v))
     }
 
     /// A copy of everything that changes while running.
@@ -674,6 +729,23 @@ impl Simulation {
     pub fn set_state(&mut self, state: &SimState) -> Result<(), SimError> {
         if state.x.len() != self.state.x.len() || state.values.len() != self.state.values.len() {
             return Err(StateError::Shape.into());
+        }
+        // A state from a blob is untrusted: finite, with every input in range.
+        let finite = |x: f64| x.is_finite();
+        if !(finite(state.time) && finite(state.distance) && state.history.iter().all(|p| finite(p.0) && finite(p.1))) {
+            return Err(SimError::BadValue {
+                name: "FMU state".into(),
+                message: "its time, distance or alignment history is not finite".into(),
+            });
+        }
+        if let Some(i) = state.x.iter().position(|x| !x.is_finite()) {
+            return Err(SimError::BadValue { name: self.state_name(i), message: format!("{} in the FMU state is not finite", state.x[i]) });
+        }
+        for (var, &value) in self.vars.iter().zip(&state.values) {
+            if var.causality != Causality::Output {
+                var.check_range(value)
+                    .map_err(|m| SimError::BadValue { name: var.name.clone(), message: format!("in the FMU state: {m}") })?;
+            }
         }
         let old = std::mem::replace(&mut self.state, state.clone());
         if let Err(e) = self.prepare() {
@@ -698,7 +770,7 @@ impl Simulation {
                 }
             }
         }
-        let asm = Assembly::new(&desc)?;
+        let asm = desc.assemble()?;
         self.model = LinearModel::new(&asm);
         // Extreme (finite) parameters can overflow the matrices: refuse them here.
         let lin = LinearStep::new(&self.model, self.speed());
@@ -765,11 +837,12 @@ impl Simulation {
     }
 
     /// The least-damped eigenvalue at the current speed, into the stability
-    /// outputs (an eigenvalue problem: solved again only when V changed).
-    fn update_stability(&mut self) {
+    /// outputs (an eigenvalue problem: solved again only when V changed). An
+    /// eigenvalue problem that fails is an error, never a NaN output.
+    fn update_stability(&mut self) -> Result<(), SimError> {
         let v = self.speed();
         if v != self.stability_speed {
-            let e = crate::dynamics::eigen::least_damped(&self.model, v);
+            let e = crate::dynamics::eigen::try_least_damped(&self.model, v)?;
             self.least_damped = (e.re, e.im.abs() / std::f64::consts::TAU);
             self.stability_speed = v;
         }
@@ -779,6 +852,7 @@ impl Simulation {
         if let Some(i) = self.idx.frequency {
             self.state.values[i] = self.least_damped.1;
         }
+        Ok(())
     }
 
     fn speed(&self) -> f64 {
@@ -1069,6 +1143,49 @@ fn alignment_with_now(history: &[(f64, f64)], now: (f64, f64), s: f64, cursor: &
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A step whose outputs are not finite never completes. No valid input
+    /// gets there (the nonlinear model's validity check refuses a NaN μ
+    /// before), so the end of a step is driven by hand: a successful
+    /// integration that left the state where it was, with the friction input
+    /// made NaN behind `set_real`'s back (as a corrupted state could). The
+    /// state is finite but the adhesion utilisation |F|/(μN) is NaN: the step
+    /// must end the run, name the output and leave time and state at the
+    /// step's start.
+    #[test]
+    fn a_non_finite_output_ends_the_run() {
+        let mut desc = crate::vehicle::load("wickens-three-axle").unwrap();
+        desc.contact = Some(crate::vehicle::ContactSpec::coned("shen-hedrick-elkins"));
+        let mut sim = Simulation::new(desc).unwrap();
+        sim.set_real(sim.vr("wheelset[1].y_start").unwrap(), 0.002).unwrap();
+        sim.initialize().unwrap();
+        assert_eq!(sim.do_step(0.0, 1e-3).unwrap(), StepOutcome::Completed);
+        let before = sim.state.x.clone();
+        // The same end of a step with finite inputs completes.
+        sim.work.x.copy_from_slice(&before);
+        assert_eq!(sim.complete_step(1e-3, 1e-3, sim.speed()), StepOutcome::Completed);
+        assert_eq!(sim.time(), 2e-3);
+        let mu = sim.idx.mu.unwrap();
+        sim.state.values[mu] = f64::NAN;
+        sim.work.x.copy_from_slice(&before);
+        match sim.complete_step(2e-3, 1e-3, sim.speed()) {
+            StepOutcome::Terminated(reason) => {
+                assert!(reason.starts_with("the output wheelset[1].left.") && reason.contains("became NaN"), "{reason}");
+            }
+            StepOutcome::Completed => panic!("a step with NaN outputs completed"),
+        }
+        assert_eq!(sim.time(), 2e-3);
+        assert_eq!(sim.state.x, before);
+        // A non-finite state ends it too, naming the coordinate.
+        sim.state.values[mu] = 0.3;
+        sim.work.x.copy_from_slice(&before);
+        sim.work.x[0] = f64::INFINITY;
+        match sim.complete_step(2e-3, 1e-3, sim.speed()) {
+            StepOutcome::Terminated(reason) => assert!(reason.starts_with("the state became non-finite (wheelset[1].y = inf)"), "{reason}"),
+            StepOutcome::Completed => panic!("a step with an infinite state completed"),
+        }
+        assert_eq!(sim.state.x, before);
+    }
 
     /// The incremental look-up gives what a fresh search gives (the
     /// interpolation of the two samples around s), whatever the cursor.

@@ -205,8 +205,46 @@ pub struct Variable {
     pub description: String,
     /// Start value (parameters and inputs; None for outputs).
     pub start: Option<f64>,
+    /// Smallest value allowed (the `min` attribute; inputs only).
+    pub min: Option<f64>,
+    /// Largest value allowed (the `max` attribute; inputs only).
+    pub max: Option<f64>,
     /// What it stands for.
     pub role: Role,
+}
+
+/// The valid range `(min, max)` of the input with role `role`, in its SI
+/// unit (the constants of [`crate::limits`]); None for a variable without one.
+pub fn input_range(role: Role) -> Option<(f64, f64)> {
+    use crate::limits::*;
+    let symmetric = |m: f64| Some((-m, m));
+    match role {
+        Role::Speed => Some((MIN_SPEED, MAX_SPEED)),
+        Role::TrackAlignment => symmetric(MAX_ALIGNMENT),
+        Role::TrackCurvature => symmetric(MAX_CURVATURE),
+        Role::TrackCant => symmetric(MAX_CANT),
+        Role::Mu => Some((MIN_MU, MAX_MU)),
+        Role::Torque(_) | Role::SteerTorque(_) => symmetric(MAX_TORQUE),
+        Role::Actuator(_) => symmetric(MAX_ACTUATOR_FORCE),
+        _ => None,
+    }
+}
+
+impl Variable {
+    /// Checks `value` against the variable's range: a message with the
+    /// value, the range and the unit when it lies outside (or is not finite).
+    pub fn check_range(&self, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!("{value} is not a finite number"));
+        }
+        match (self.min, self.max) {
+            (Some(lo), Some(hi)) if !(lo..=hi).contains(&value) => {
+                let u = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
+                Err(format!("{value}{u} is outside the valid range {lo} … {hi}{u} (the min and max of modelDescription.xml)"))
+            }
+            _ => Ok(()),
+        }
+    }
 }
 
 /// The coordinate name used in FMI variables: wheelsets are numbered from 1
@@ -242,6 +280,7 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
     let mut out = Vec::new();
     let mut push = |name: String, causality, variability, unit: &str, description: String, start, role| {
         let vr = out.len() as u32;
+        let range = input_range(role);
         out.push(Variable {
             vr,
             name,
@@ -256,13 +295,15 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
             unit: unit.to_string(),
             description,
             start,
+            min: range.map(|r| r.0),
+            max: range.map(|r| r.1),
             role,
         });
     };
     use Causality::*;
     use Variability::*;
     push("V".into(), Input, Continuous, "m/s",
-        "forward speed (magnitude, finite and > 0), e.g. from a longitudinal train model; held over each step; the linear matrices are rebuilt when it changes, the nonlinear model keeps the wheelsets' spin".into(),
+        "forward speed (magnitude, within min and max), e.g. from a longitudinal train model; held over each step; the linear matrices are rebuilt when it changes, the nonlinear model keeps the wheelsets' spin".into(),
         Some(desc.speed), Role::Speed);
     push(
         "track.y0".into(),

@@ -330,8 +330,10 @@ impl TrackSpec {
     }
 
     /// Reads a description from a file (see [`Self::from_toml_str`]).
+    /// The file is at most [`crate::limits::MAX_TRACK_FILE_BYTES`], checked
+    /// before it is read.
     pub fn read(path: &Path) -> Result<Self, TrackError> {
-        let text = std::fs::read_to_string(path).map_err(|source| TrackError::Io { path: path.to_path_buf(), source })?;
+        let text = read_bounded(path, crate::limits::MAX_TRACK_FILE_BYTES, "a track file (limits::MAX_TRACK_FILE_BYTES)")?;
         Self::from_toml_str(&text, path)
     }
 
@@ -360,6 +362,9 @@ impl TrackSpec {
 
     /// The layout sections, checked for what only the file can get wrong.
     pub fn layout_sections(&self) -> Result<Vec<Section>, TrackError> {
+        if let Err(m) = crate::limits::check_count(self.sections.len(), crate::limits::MAX_TRACK_SECTIONS, "MAX_TRACK_SECTIONS") {
+            return Err(TrackError::Field { field: "section", value: format!("{}", self.sections.len()), allowed: m });
+        }
         if !(self.rail_centres.is_finite() && self.rail_centres > 0.0) {
             return Err(TrackError::Field {
                 field: "rail_centres",
@@ -371,9 +376,23 @@ impl TrackSpec {
     }
 }
 
-/// Reads a measured alignment file: two columns s and y0 (m).
+/// Reads a text file of at most `limit` bytes (checked before it is read);
+/// a larger file is an I/O error that names the limit.
+fn read_bounded(path: &Path, limit: u64, what: &'static str) -> Result<String, TrackError> {
+    crate::limits::read_text(path, limit, what).map_err(|e| {
+        let source = match e {
+            crate::limits::ReadError::Io(source) => source,
+            too_large => std::io::Error::new(std::io::ErrorKind::InvalidData, too_large.to_string()),
+        };
+        TrackError::Io { path: path.to_path_buf(), source }
+    })
+}
+
+/// Reads a measured alignment file: two columns s and y0 (m); at most
+/// [`crate::limits::MAX_ALIGNMENT_FILE_BYTES`] (checked before it is read)
+/// and [`crate::limits::MAX_ALIGNMENT_SAMPLES`] samples.
 pub fn read_alignment(path: &Path) -> Result<Vec<(f64, f64)>, TrackError> {
-    let text = std::fs::read_to_string(path).map_err(|source| TrackError::Io { path: path.to_path_buf(), source })?;
+    let text = read_bounded(path, crate::limits::MAX_ALIGNMENT_FILE_BYTES, "an alignment file (limits::MAX_ALIGNMENT_FILE_BYTES)")?;
     parse_alignment(&text, path)
 }
 
@@ -406,6 +425,9 @@ pub fn parse_alignment(text: &str, path: &Path) -> Result<Vec<(f64, f64)>, Track
                 Some(x) => return Err(err(line_no, format!("{name} = {x} is not finite"))),
                 None => return Err(err(line_no, format!("{name} = {f:?} is not a number"))),
             }
+        }
+        if let Err(m) = crate::limits::check_count(points.len() + 1, crate::limits::MAX_ALIGNMENT_SAMPLES, "MAX_ALIGNMENT_SAMPLES") {
+            return Err(err(line_no, format!("too many samples: {m}")));
         }
         if let Some(&(prev, _)) = points.last() {
             if vals[0] <= prev {

@@ -14,6 +14,7 @@ pub mod builtin;
 mod description;
 mod params;
 pub mod units;
+mod validate;
 
 pub use assembly::{Assembly, Body, Characteristic, Coordinate, Element, NonlinearElement, Wheelset};
 pub use description::{
@@ -57,12 +58,30 @@ impl VehicleError {
 
 impl Description {
     /// Reads a description from TOML text; `source_name` appears in errors.
+    /// A text longer than [`crate::limits::MAX_VEHICLE_FILE_BYTES`] is
+    /// refused before it is parsed.
     pub fn from_toml(text: &str, source_name: &str) -> Result<Description, VehicleError> {
-        let d: Description = toml::from_str(text)
-            .map_err(|e| VehicleError::Syntax { source_name: source_name.to_string(), message: e.to_string().trim_end().to_string() })?;
+        let limit = crate::limits::MAX_VEHICLE_FILE_BYTES;
+        if text.len() as u64 > limit {
+            return Err(too_large(source_name, text.len() as u64));
+        }
+        let d: Description = toml::from_str(text).map_err(|e| VehicleError::Syntax {
+            source_name: source_name.to_string(),
+            message: shortened_lines(e.to_string().trim_end()),
+        })?;
         // Validate everything now, so that a bad file fails where it is read.
-        Assembly::new(&d)?;
+        d.assemble()?;
         Ok(d)
+    }
+
+    /// Validates the description and reduces it to numbers: the one
+    /// validation every command, the exporter and the FMU run. Besides the
+    /// format checks of [`Assembly::new`] it bounds the counts (before
+    /// anything is built) and the physical range of every number by the
+    /// constants of [`crate::limits`], each refusal naming the field, the
+    /// value and the allowed range.
+    pub fn assemble(&self) -> Result<Assembly, VehicleError> {
+        validate::vehicle(self)
     }
 
     /// Writes the description as TOML (the form stored in an FMU's resources).
@@ -100,20 +119,52 @@ impl Description {
                 value.trim().parse().map_err(|_| VehicleError::field(format!("--set {s}"), format!("'{value}' is not a number")))?;
             self.set(name.trim(), v)?;
         }
-        Assembly::new(self)?;
+        self.assemble()?;
         Ok(())
     }
 }
 
-/// Loads a built-in vehicle by name, or a TOML file by path.
+/// The longest line of a reader's message that is kept, characters: the
+/// TOML reader quotes the offending line, which may be a whole file long.
+const MESSAGE_LINE_CHARS: usize = 200;
+
+/// `message` with every line cut to [`MESSAGE_LINE_CHARS`] (marked with …).
+fn shortened_lines(message: &str) -> String {
+    let cut = |line: &str| match line.char_indices().nth(MESSAGE_LINE_CHARS) {
+        Some((i, _)) => format!("{}…", &line[..i]),
+        None => line.to_string(),
+    };
+    message.lines().map(cut).collect::<Vec<_>>().join("\n")
+}
+
+/// The error for a vehicle file of `size` bytes, above the limit.
+fn too_large(source_name: &str, size: u64) -> VehicleError {
+    VehicleError::Syntax {
+        source_name: source_name.to_string(),
+        message: format!(
+            "the file has {size} bytes, more than the limit of {} bytes for a vehicle file (limits::MAX_VEHICLE_FILE_BYTES)",
+            crate::limits::MAX_VEHICLE_FILE_BYTES
+        ),
+    }
+}
+
+/// Loads a built-in vehicle by name, or a TOML file by path (of at most
+/// [`crate::limits::MAX_VEHICLE_FILE_BYTES`], checked before it is read).
 pub fn load(name_or_path: &str) -> Result<Description, VehicleError> {
     if let Some(text) = builtin::get(name_or_path) {
         return Description::from_toml(text, name_or_path);
     }
-    let path = Path::new(name_or_path);
-    match std::fs::read_to_string(path) {
-        Ok(text) => Description::from_toml(&text, name_or_path),
-        Err(e) => Err(VehicleError::NotFound(name_or_path.to_string(), builtin::names().join(", "), e.to_string())),
+    read_file(Path::new(name_or_path), name_or_path)
+}
+
+/// Reads the vehicle file at `path`, bounded in size; `source_name` names
+/// it in errors. A file that cannot be read is [`VehicleError::NotFound`].
+pub fn read_file(path: &Path, source_name: &str) -> Result<Description, VehicleError> {
+    use crate::limits::{MAX_VEHICLE_FILE_BYTES, ReadError, read_text};
+    match read_text(path, MAX_VEHICLE_FILE_BYTES, "a vehicle file") {
+        Ok(text) => Description::from_toml(&text, source_name),
+        Err(ReadError::TooLarge { size, .. }) => Err(too_large(source_name, size)),
+        Err(ReadError::Io(e)) => Err(VehicleError::NotFound(source_name.to_string(), builtin::names().join(", "), e.to_string())),
     }
 }
 

@@ -1,4 +1,9 @@
 //! Resolution of named parameters (which may be expressions of each other).
+//!
+//! The references between parameters are followed with an explicit stack,
+//! not by recursion, so that a long chain (`p2 = "p1"`, `p3 = "p2"` …)
+//! cannot exhaust the thread's stack; the count of parameters is bounded by
+//! [`crate::limits::MAX_PARAMETERS`].
 
 use super::{Description, Value, VehicleError};
 use crate::expr::Expr;
@@ -14,6 +19,8 @@ impl Params {
     /// Evaluates every parameter of `desc`, following references between
     /// parameters and refusing cycles.
     pub fn resolve(desc: &Description) -> Result<Params, VehicleError> {
+        let limit = crate::limits::MAX_PARAMETERS;
+        crate::limits::check_count(desc.parameters.len(), limit, "MAX_PARAMETERS").map_err(|m| VehicleError::field("parameters", m))?;
         let mut parsed = BTreeMap::new();
         for (name, p) in &desc.parameters {
             if !is_identifier(name) {
@@ -36,8 +43,7 @@ impl Params {
         }
         let mut values = BTreeMap::new();
         for name in parsed.keys() {
-            let mut stack = Vec::new();
-            eval_param(name, &parsed, &mut values, &mut stack)?;
+            eval_param(name, &parsed, &mut values)?;
         }
         Ok(Params { values })
     }
@@ -73,29 +79,46 @@ fn is_identifier(s: &str) -> bool {
     matches!(c.next(), Some(ch) if ch.is_ascii_alphabetic() || ch == '_') && c.all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
 }
 
-fn eval_param(
-    name: &str,
-    parsed: &BTreeMap<String, Expr>,
-    values: &mut BTreeMap<String, f64>,
-    stack: &mut Vec<String>,
-) -> Result<f64, VehicleError> {
+/// Evaluates parameter `name` and every parameter it depends on, deepest
+/// first, into `values`. The path of parameters being evaluated is an
+/// explicit stack (each entry: a name and how many of its dependencies are
+/// done), so the depth of a chain costs heap, not stack; a name met again on
+/// the path is a cycle.
+fn eval_param<'a>(name: &'a str, parsed: &'a BTreeMap<String, Expr>, values: &mut BTreeMap<String, f64>) -> Result<f64, VehicleError> {
+    let mut path: Vec<(&'a str, Vec<&'a str>, usize)> = Vec::new();
+    let mut on_path: std::collections::BTreeSet<&'a str> = std::collections::BTreeSet::new();
+    let push = |n: &'a str, path: &mut Vec<(&'a str, Vec<&'a str>, usize)>, on_path: &mut std::collections::BTreeSet<&'a str>| {
+        on_path.insert(n);
+        path.push((n, parsed[n].names(), 0));
+    };
     if let Some(v) = values.get(name) {
         return Ok(*v);
     }
-    if stack.iter().any(|s| s == name) {
-        stack.push(name.to_string());
-        return Err(VehicleError::field(format!("parameter '{}'", stack[0]), format!("depends on itself: {}", stack.join(" -> "))));
-    }
-    let expr = &parsed[name];
-    stack.push(name.to_string());
-    for dep in expr.names() {
-        if !parsed.contains_key(dep) {
-            return Err(VehicleError::field(format!("parameter '{name}'.value"), format!("unknown parameter '{dep}'")));
+    push(name, &mut path, &mut on_path);
+    while let Some((current, deps, next)) = path.last_mut() {
+        let current: &'a str = current;
+        if let Some(&dep) = deps.get(*next) {
+            *next += 1;
+            if !parsed.contains_key(dep) {
+                return Err(VehicleError::field(format!("parameter '{current}'.value"), format!("unknown parameter '{dep}'")));
+            }
+            if values.contains_key(dep) {
+                continue;
+            }
+            if on_path.contains(dep) {
+                let mut chain: Vec<&str> = path.iter().map(|p| p.0).collect();
+                chain.push(dep);
+                return Err(VehicleError::field(format!("parameter '{}'", chain[0]), format!("depends on itself: {}", chain.join(" -> "))));
+            }
+            push(dep, &mut path, &mut on_path);
+            continue;
         }
-        eval_param(dep, parsed, values, stack)?;
+        let v = parsed[current]
+            .eval(&|n| values.get(n).copied())
+            .map_err(|e| VehicleError::field(format!("parameter '{current}'.value"), e.to_string()))?;
+        values.insert(current.to_string(), v);
+        on_path.remove(current);
+        path.pop();
     }
-    stack.pop();
-    let v = expr.eval(&|n| values.get(n).copied()).map_err(|e| VehicleError::field(format!("parameter '{name}'.value"), e.to_string()))?;
-    values.insert(name.to_string(), v);
-    Ok(v)
+    Ok(values[name])
 }

@@ -9,7 +9,7 @@
 //! the rail top. This convention reproduces the Manchester benchmark's
 //! `MBench_UIC60_v3.prr` from `MBench_UIC60_v3.ban` point for point.
 
-use super::number;
+use super::{check_point_count, check_points, number};
 use crate::contact::error::ProfileError;
 use crate::contact::profile::{Profile, ProfileKind};
 use std::path::Path;
@@ -20,6 +20,7 @@ pub fn parse_miniprof(text: &str, path: &Path) -> Result<Profile, ProfileError> 
     let (mut x_off, mut y_off) = (0.0, 0.0);
     let mut declared: Option<usize> = None;
     let mut points = Vec::new();
+    let mut lines = Vec::new();
     for (i, full) in text.lines().enumerate() {
         let line_no = i + 1;
         let line = full.trim();
@@ -44,9 +45,11 @@ pub fn parse_miniprof(text: &str, path: &Path) -> Result<Profile, ProfileError> 
         if toks.len() != 2 {
             return Err(err(line_no, format!("expected `X Y`, found {} fields", toks.len())));
         }
+        check_point_count(points.len(), path, line_no)?;
         let x = number(toks[0], path, line_no, "X")?;
         let y = number(toks[1], path, line_no, "Y")?;
         points.push([-(x + x_off) / 1000.0, (y + y_off) / 1000.0]);
+        lines.push(line_no);
     }
     if let Some(n) = declared {
         if n != points.len() {
@@ -56,5 +59,6 @@ pub fn parse_miniprof(text: &str, path: &Path) -> Result<Profile, ProfileError> 
     if points.len() < 4 {
         return Err(ProfileError::TooFewPoints { source_name: path.display().to_string(), count: points.len() });
     }
+    check_points(&points, &lines, path)?;
     Ok(Profile::from_points(ProfileKind::Rail, path.display().to_string(), points))
 }

@@ -11,7 +11,7 @@
 //! 1000 for mm) and angles by `units.ang.f`. `point.dist.min` and
 //! `approx.smooth` are not applied here (smoothing is chosen by the caller).
 
-use super::number;
+use super::{check_point_count, check_points, number};
 use crate::contact::error::ProfileError;
 use crate::contact::profile::{Profile, ProfileKind};
 use std::path::Path;
@@ -24,6 +24,7 @@ pub fn parse_simpack(text: &str, path: &Path, fallback: ProfileKind) -> Result<P
     let mut in_points = false;
     let mut saw_points = false;
     let mut raw: Vec<[f64; 2]> = Vec::new();
+    let mut lines: Vec<usize> = Vec::new();
     let mut keys = Keys::default();
     for (i, full) in text.lines().enumerate() {
         let line_no = i + 1;
@@ -40,9 +41,11 @@ pub fn parse_simpack(text: &str, path: &Path, fallback: ProfileKind) -> Result<P
             if toks.len() < 2 || toks.len() > 3 {
                 return Err(err(line_no, format!("expected `y z [weight]`, found {} fields", toks.len())));
             }
+            check_point_count(raw.len(), path, line_no)?;
             let y = number(toks[0], path, line_no, "y")?;
             let z = number(toks[1], path, line_no, "z")?;
             raw.push([y, z]);
+            lines.push(line_no);
             continue;
         }
         if line == "point.begin" {
@@ -100,6 +103,11 @@ pub fn parse_simpack(text: &str, path: &Path, fallback: ProfileKind) -> Result<P
     }
     if !saw_points {
         return Err(err(text.lines().count(), "no `point.begin … point.end` block".into()));
+    }
+    // The points as written (in metres), before the processing keys.
+    if raw.len() >= 4 {
+        let metres: Vec<[f64; 2]> = raw.iter().map(|p| [p[0] / keys.len_f, p[1] / keys.len_f]).collect();
+        check_points(&metres, &lines, path)?;
     }
     let points = keys.apply(raw);
     if points.len() < 4 {
@@ -191,10 +199,10 @@ mod tests {
 
     #[test]
     fn mirror_and_inversion_are_applied() {
-        let text = "header.begin\n type = 1\nheader.end\nspline.begin\n mirror.y = 1\n inversion = 1\n units.len.f = 1000.\n point.begin\n 1 0\n 2 1\n 3 2\n 4 3\n point.end\nspline.end\n";
+        let text = "header.begin\n type = 1\nheader.end\nspline.begin\n mirror.y = 1\n inversion = 1\n units.len.f = 1000.\n point.begin\n 1 0\n 3 1\n 5 2\n 7 3\n point.end\nspline.end\n";
         let p = parse_simpack(text, Path::new("t.prw"), ProfileKind::Rail).unwrap();
         assert_eq!(p.kind, ProfileKind::Wheel);
-        assert_eq!(p.points[0], [-0.004, 0.003]);
+        assert_eq!(p.points[0], [-0.007, 0.003]);
         assert_eq!(p.points[3], [-0.001, 0.0]);
     }
 
