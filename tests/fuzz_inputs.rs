@@ -177,6 +177,28 @@ fn builtin_text() -> impl Strategy<Value = &'static str> {
     (0..names.len()).prop_map(move |i| builtin::get(builtin::names()[i]).unwrap())
 }
 
+/// Builds the simulation of `d` (linear model: a nonlinear one needs its
+/// profiles) and reads `stability.margin`: a finite value, or an error that
+/// says what failed; never NaN, never a panic.
+fn margin_is_finite_or_refused(mut d: Description) -> Result<(), TestCaseError> {
+    if let Some(c) = d.contact.as_mut() {
+        c.model = railfmu::vehicle::ModelKind::Linear;
+    }
+    d.track = None;
+    match std::panic::catch_unwind(|| railfmu::simulation::Simulation::new(d)) {
+        Err(_) => prop_assert!(false, "Simulation::new panicked"),
+        Ok(Err(e)) => prop_assert!(!e.to_string().is_empty()),
+        Ok(Ok(mut sim)) => {
+            let vr = sim.vr("stability.margin").unwrap();
+            match sim.get_real(vr) {
+                Ok(m) => prop_assert!(m.is_finite(), "stability.margin = {m}"),
+                Err(e) => prop_assert!(e.to_string().contains("stability outputs"), "{e}"),
+            }
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(config(256))]
 
@@ -191,11 +213,12 @@ proptest! {
         }
         match std::panic::catch_unwind(|| Description::from_toml(&t, "fuzz.toml")) {
             Ok(Ok(d)) => {
-                // Accepted: it must read back from its own TOML. (Extreme but
-                // finite values in `Simulation::new` are the subject of
-                // `extreme_parameters_do_not_hang_the_simulation`.)
+                // Accepted: it must read back from its own TOML, and build a
+                // simulation whose stability margin (an eigenvalue problem) is
+                // finite or a named refusal, never NaN.
                 let again = Description::from_toml(&d.to_toml(), "fuzz.toml");
                 prop_assert!(again.is_ok(), "an accepted description does not read back: {again:?}");
+                margin_is_finite_or_refused(d)?;
             }
             Ok(Err(e)) => check_vehicle_error(&e, &t),
             Err(_) => prop_assert!(false, "Description::from_toml panicked on:\n{t}"),
@@ -302,9 +325,9 @@ fn real() -> impl Strategy<Value = f64> {
         1 => Just(f64::NEG_INFINITY),
         1 => Just(-1.0),
         1 => Just(0.0),
-        // Bounded: values like 1e308 or 1e-320 make the state matrix non-finite
-        // and hang the eigen-analysis (the ignored regression test below).
-        1 => -1e7..1e7f64,
+        // Any double, and the extremes that once gave NaN outputs with fmi2OK.
+        1 => any::<f64>(),
+        1 => prop_oneof![Just(1e300), Just(-1e308), Just(5e-324), Just(1e-300), Just(f64::MAX)],
     ]
 }
 
@@ -356,8 +379,35 @@ fn check_status(s: Status, op: &Op) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// What a step's status promises: after fmi2OK every Real output reads
+/// finite (no NaN with success); after fmi2Discard the model has terminated
+/// (else fmpy re-issues the step forever). Returns the FMI calls made.
+fn step_checks(s: &Slave, st: Status, outputs: &[Vr]) -> Result<usize, TestCaseError> {
+    match st {
+        OK => {
+            let (r, values) = s.get_real(outputs);
+            prop_assert_eq!(r, OK, "reading the outputs after an OK step");
+            prop_assert!(values.iter().all(|v| v.is_finite()), "an OK step left non-finite outputs: {values:?}");
+            Ok(1)
+        }
+        DISCARD => {
+            let (r, terminated) = s.boolean_status(TERMINATED);
+            prop_assert_eq!((r, terminated), (OK, 1), "fmi2Discard without Terminated");
+            Ok(1)
+        }
+        _ => Ok(0),
+    }
+}
+
 fn run_sequence(vehicle: &str, ops: &[Op]) -> Result<usize, TestCaseError> {
     let fmu = Fmu::new(vehicle);
+    let sim = railfmu::simulation::Simulation::new(fmu.desc.clone()).unwrap();
+    let outputs: Vec<Vr> = sim
+        .variables()
+        .iter()
+        .filter(|v| v.causality == railfmu::simulation::Causality::Output && v.var_type == railfmu::simulation::VarType::Real)
+        .map(|v| v.vr)
+        .collect();
     let s = Slave::new(&fmu, "fuzz");
     let api = s.api;
     let c = s.c;
@@ -381,7 +431,9 @@ fn run_sequence(vehicle: &str, ops: &[Op]) -> Result<usize, TestCaseError> {
                         calls += 1;
                         v
                     };
-                    s.do_step(if *from_now && now.is_finite() { now } else { *t }, *h)
+                    let st = s.do_step(if *from_now && now.is_finite() { now } else { *t }, *h);
+                    calls += step_checks(&s, st, &outputs)?;
+                    st
                 }
                 Op::SetReal(v, x) => s.set_real(&[*v], &[*x]),
                 Op::GetReal(vrs) => s.get_real(vrs).0,
@@ -495,24 +547,47 @@ fn within<T: Send + 'static>(secs: u64, f: impl FnOnce() -> T + Send + 'static) 
 }
 
 /// Found by `mutated_vehicle_files_never_panic_and_errors_say_where` (a
-/// number replaced by 1e308): a finite but extreme parameter passes the
-/// description's validation, the state matrix then holds inf/NaN, and the
-/// eigenvalue computation in `Simulation::new` never returns
-/// (src/simulation/mod.rs:381 `eigen::least_damped` →
-/// src/dynamics/eigen.rs:9 `complex_eigenvalues()`, an unbounded Schur
-/// iteration on a non-finite matrix). The same hang is reached through
-/// fmi2Instantiate of an FMU exported with such a value and through
-/// `railfmu critical-speed --set kyd=1e308`.
+/// number replaced by 1e308): extreme but finite parameters once passed the
+/// validation, filled the state matrix with inf/NaN and hung or NaN-ed the
+/// eigen-analysis behind `stability.margin`. Each case must now end in a
+/// refusal that names the field and its allowed range, or, where the
+/// numbers are physical, in a finite margin: never NaN, never a hang.
 #[test]
 fn extreme_parameters_do_not_hang_the_simulation() {
-    for (name, v) in [("kyd", 1e308), ("m", 1e-320), ("f11", 1e308)] {
+    // (parameter, value, the field the refusal must name; "" for a vehicle
+    // that is valid and must give a finite margin).
+    let cases: [(&str, f64, &str); 9] = [
+        ("kyd", 1e308, "stiffness"),
+        ("m", 1e-320, "mass"),
+        ("m", 1e-310, "mass"),
+        ("f11", 1e308, "f11"),
+        ("W", 1e300, "W"),
+        ("f22", 1e-300, ""),
+        ("kyd", 1e11, ""),
+        ("m", 1e-3, ""),
+        ("I", 1e10, ""),
+    ];
+    for (name, v, field) in cases {
         let mut d = railfmu::vehicle::load("wickens-three-axle").unwrap();
         d.set(name, v).unwrap();
-        let r = within(10, move || railfmu::simulation::Simulation::new(d).map(|_| ()).map_err(|e| e.to_string()));
+        let r = within(20, move || -> Result<f64, String> {
+            let mut sim = railfmu::simulation::Simulation::new(d).map_err(|e| e.to_string())?;
+            let vr = sim.vr("stability.margin").unwrap();
+            sim.get_real(vr).map_err(|e| e.to_string())
+        });
         match r {
-            Err(hang) => panic!("Simulation::new with {name} = {v:e}: {hang}"),
-            Ok(Ok(())) => {}
-            Ok(Err(reason)) => assert!(reason.contains(name), "{name} = {v:e} refused without naming it: {reason}"),
+            Err(hang) => panic!("{name} = {v:e}: {hang}"),
+            Ok(Ok(margin)) => {
+                assert!(field.is_empty(), "{name} = {v:e} accepted (margin {margin}); expected a refusal naming {field}");
+                assert!(margin.is_finite(), "{name} = {v:e}: stability.margin = {margin}");
+            }
+            Ok(Err(reason)) => {
+                assert!(!field.is_empty(), "{name} = {v:e} refused, but the vehicle is physical: {reason}");
+                assert!(
+                    reason.contains(&format!(".{field}: ")) && reason.contains("outside the allowed range"),
+                    "{name} = {v:e}: {reason}"
+                );
+            }
         }
     }
 }
