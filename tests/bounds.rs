@@ -339,6 +339,53 @@ fn extreme_vehicle_numbers_are_refused_by_every_command() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// One value just outside each range, in the own vehicle: refused with the
+/// field and "outside the allowed range"; the same value moved just inside
+/// the range reads (the limits are those of src/limits.rs, written out).
+#[test]
+fn each_range_is_refused_just_outside_and_accepted_just_inside() {
+    // (text replaced, just outside, just inside, the field the refusal names)
+    let cases: [(&str, &str, &str, &str); 9] = [
+        ("I = { value = 600 }", "I = { value = 1e-7 }", "I = { value = 1e-6 }", ".yaw_inertia: "),
+        ("r0 = { value = 0.5 }", "r0 = { value = 11 }", "r0 = { value = 10 }", ".r0: "),
+        ("lambda = { value = 0.2 }", "lambda = { value = 1001 }", "lambda = { value = 1000 }", ".lambda: "),
+        ("W = { value = 1.0e5 }", "W = { value = 1.1e8 }", "W = { value = 1e8 }", ".W: "),
+        ("f22 = { value = 1.0e7 }", "f22 = { value = 1.1e11 }", "f22 = { value = 1e11 }", ".f22: "),
+        ("stiffness = 2.0e5", "stiffness = 1.1e15", "stiffness = 1e15", ".stiffness: "),
+        ("kind = \"lateral\"\na = \"w1\"", "kind = \"lateral\"\na = \"w1\"\nx = 1001", "kind = \"lateral\"\na = \"w1\"\nx = 1000", ".x: "),
+        ("speed = 20.0", "speed = 0.09", "speed = 0.1", "speed: "),
+        ("speed = 20.0", "speed = 501", "speed = 500", "speed: "),
+    ];
+    for (from, outside, inside, field) in cases {
+        let base = own_vehicle("", "1000");
+        assert!(base.contains(from), "{from}");
+        let e = Description::from_toml(&base.replace(from, outside), "out.toml").unwrap_err().to_string();
+        assert!(e.contains(field) && e.contains("outside the allowed range"), "{outside}: {e}");
+        Description::from_toml(&base.replace(from, inside), "in.toml").unwrap_or_else(|e| panic!("{inside}: {e}"));
+    }
+    // The mass, both ends.
+    for (mass, ok) in [("9e-4", false), ("1e-3", true), ("1e7", true), ("1.1e7", false)] {
+        let r = Description::from_toml(&own_vehicle("", mass), "m.toml");
+        assert_eq!(r.is_ok(), ok, "mass {mass}: {r:?}");
+    }
+}
+
+/// A parameter given through the FMU (fmi2SetReal of a tunable vehicle
+/// parameter before initialisation) is checked by the same validation:
+/// Simulation::initialize refuses m = 1e-310 by field and range.
+#[test]
+fn parameters_set_through_the_fmu_are_validated_too() {
+    let mut sim = Simulation::new(vehicle::load("wickens-three-axle").unwrap()).unwrap();
+    if let Some(vr) = sim.vr("m") {
+        let set = sim.set_real(vr, 1e-310);
+        let init = sim.initialize();
+        let e = set.err().map(|e| e.to_string()).or(init.err().map(|e| e.to_string())).expect("m = 1e-310 accepted");
+        assert!(e.contains(".mass: ") && e.contains("outside the allowed range"), "{e}");
+    } else {
+        panic!("wickens-three-axle has no FMU parameter m");
+    }
+}
+
 /// Where the eigenvalue problem itself fails (a matrix with NaN, built here
 /// by hand since no valid vehicle gives one), the `try_` analyses return an
 /// error naming the speed instead of NaN eigenvalues or "no bifurcation".
@@ -357,6 +404,45 @@ fn failed_eigenvalue_problems_are_errors() {
     assert!(stability::try_unstable_count(&model, 5.0).is_err());
     // The infallible forms still mark the failure with NaN, never a number.
     assert!(eigen::eigenvalues(&model, 20.0).iter().all(|e| e.re.is_nan()));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, failure_persistence: None, ..ProptestConfig::default() })]
+
+    /// The claim of src/limits.rs: a vehicle whose numbers lie inside the
+    /// ranges gives a finite state matrix (entries within ±1e150, what the
+    /// eigen-solver takes) at every accepted speed. Numbers are drawn
+    /// log-uniformly over each whole range, ends included; the eigenvalues
+    /// are then finite or a named error, never NaN.
+    #[test]
+    fn numbers_inside_the_ranges_give_finite_matrices(
+        mass in -3.0..=7.0f64, inertia in -6.0..=10.0f64, creep in 0.0..=11.0f64,
+        stiffness in 0.0..=15.0f64, speed in (-1.0f64..=500f64.log10()), r0 in -3.0..=1.0f64,
+    ) {
+        let p10 = |e: f64| 10f64.powf(e);
+        // Rounding of 10^x may step just outside an end: clamp to the range.
+        let (m, i, f, k, v, r) = (
+            p10(mass).clamp(limits::MIN_MASS, limits::MAX_MASS),
+            p10(inertia).clamp(limits::MIN_INERTIA, limits::MAX_INERTIA),
+            p10(creep).min(limits::MAX_CREEP_COEFFICIENT),
+            p10(stiffness).min(limits::MAX_STIFFNESS),
+            p10(speed).clamp(limits::MIN_SPEED, limits::MAX_SPEED),
+            p10(r0).clamp(limits::MIN_WHEEL_DIMENSION, limits::MAX_WHEEL_DIMENSION),
+        );
+        let text = own_vehicle("", &format!("{m:e}"))
+            .replace("I = { value = 600 }", &format!("I = {{ value = {i:e} }}"))
+            .replace("f11 = { value = 1.0e7 }", &format!("f11 = {{ value = {f:e} }}"))
+            .replace("f22 = { value = 1.0e7 }", &format!("f22 = {{ value = {f:e} }}"))
+            .replace("stiffness = 2.0e5", &format!("stiffness = {k:e}"))
+            .replace("r0 = { value = 0.5 }", &format!("r0 = {{ value = {r:e} }}"));
+        let d = Description::from_toml(&text, "in-range.toml").map_err(|e| TestCaseError::fail(format!("{e}\n{text}")))?;
+        let model = LinearModel::new(&d.assemble().unwrap());
+        let s = model.state_matrix(v);
+        prop_assert!(eigen::check_matrix(&s).is_ok(), "m {m:e}, I {i:e}, f {f:e}, k {k:e}, V {v}, r0 {r:e}: {:?}", eigen::check_matrix(&s));
+        if let Ok(ev) = eigen::try_eigenvalues(&model, v) {
+            prop_assert!(ev.iter().all(|e| e.re.is_finite() && e.im.is_finite()));
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------
