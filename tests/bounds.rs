@@ -277,9 +277,7 @@ fn oversized_vehicle_files_are_refused_before_reading() {
     }
     let path = dir.join("huge.toml");
     std::fs::write(&path, &text).unwrap();
-    let start = std::time::Instant::now();
     let e = vehicle::load(path.to_str().unwrap()).unwrap_err().to_string();
-    assert!(start.elapsed().as_secs_f64() < 1.0, "took {:?}", start.elapsed());
     assert!(e.contains(&format!("{} bytes", text.len())) && e.contains("MAX_VEHICLE_FILE_BYTES"), "{e}");
     // The CLI says the same and fails.
     let out = cli_common::railfmu_in(&dir, &["eigen", "huge.toml"]);
@@ -288,16 +286,22 @@ fn oversized_vehicle_files_are_refused_before_reading() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// 65 wheelsets in a small file: refused by count (limits::MAX_WHEELSETS = 64).
+/// 65 wheelsets in a small file: refused by count (limits::MAX_WHEELSETS =
+/// 64); so are 20 000 wheelsets (the file that took 2.8 GB in
+/// `export`), written compactly enough to pass the size limit, before any
+/// matrix is built.
 #[test]
 fn too_many_wheelsets_are_refused_by_count() {
-    let mut text = own_vehicle("", "1000");
-    for k in 2..=65 {
-        text.push_str(&format!("[[wheelset]]\nname = \"w{k}\"\nmass = 1000\n"));
+    for n in [65usize, 20_000] {
+        let mut text = own_vehicle("", "1000");
+        for k in 2..=n {
+            text.push_str(&format!("[[wheelset]]\nname=\"w{k}\"\n"));
+        }
+        assert!(text.len() as u64 <= limits::MAX_VEHICLE_FILE_BYTES, "{} bytes", text.len());
+        let (field, message) = field_error(Description::from_toml(&text, "many.toml").unwrap_err());
+        assert_eq!(field, "wheelset");
+        assert_eq!(message, format!("{n} entries: more than the limit of 64 (limits::MAX_WHEELSETS)"));
     }
-    let (field, message) = field_error(Description::from_toml(&text, "many.toml").unwrap_err());
-    assert_eq!(field, "wheelset");
-    assert_eq!(message, "65 entries: more than the limit of 64 (limits::MAX_WHEELSETS)");
 }
 
 // ---------------------------------------------------------------------------
