@@ -304,6 +304,35 @@ fn too_many_wheelsets_are_refused_by_count() {
     }
 }
 
+/// A measured alignment file of one sample more than
+/// limits::MAX_ALIGNMENT_SAMPLES is refused at the line of that sample; a
+/// track of one section more than limits::MAX_TRACK_SECTIONS by count; a
+/// track text above limits::MAX_TRACK_FILE_BYTES by size.
+#[test]
+fn track_inputs_are_bounded() {
+    use railfmu::track::{TrackError, TrackSpec, file::parse_alignment};
+    let n = limits::MAX_ALIGNMENT_SAMPLES + 1;
+    let text: String = (0..n).map(|k| format!("{k} 0\n")).collect();
+    match parse_alignment(&text, Path::new("long.csv")) {
+        Err(TrackError::AlignmentFile { line, reason, .. }) => {
+            assert_eq!(line, n);
+            assert!(reason.contains("MAX_ALIGNMENT_SAMPLES") && reason.contains(&format!("{n} entries")), "{reason}");
+        }
+        other => panic!("{:?}", other.map(|p| p.len())),
+    }
+    // One sample fewer reads, every sample.
+    assert_eq!(parse_alignment(&text[..text.len() - format!("{} 0\n", n - 1).len()], Path::new("ok.csv")).unwrap().len(), n - 1);
+    let section = "[[section]]\nkind = \"tangent\"\nlength = 1.0\n";
+    let spec = TrackSpec::from_toml_str(&section.repeat(limits::MAX_TRACK_SECTIONS + 1), Path::new("t.toml")).unwrap();
+    let e = spec.layout_sections().unwrap_err().to_string();
+    assert!(e.contains("MAX_TRACK_SECTIONS") && e.contains("10001 entries"), "{e}");
+    let spec = TrackSpec::from_toml_str(&section.repeat(limits::MAX_TRACK_SECTIONS), Path::new("t.toml")).unwrap();
+    assert_eq!(spec.layout_sections().unwrap().len(), limits::MAX_TRACK_SECTIONS);
+    let big = format!("{}{}", section, "#".repeat(limits::MAX_TRACK_FILE_BYTES as usize));
+    let e = TrackSpec::from_toml_str(&big, Path::new("big.toml")).unwrap_err().to_string();
+    assert!(e.contains("MAX_TRACK_FILE_BYTES"), "{e}");
+}
+
 // ---------------------------------------------------------------------------
 // Physical ranges: one validation for every command
 // ---------------------------------------------------------------------------

@@ -321,6 +321,13 @@ impl TrackSpec {
     /// the source in errors.
     pub fn from_toml_str(text: &str, path: &Path) -> Result<Self, TrackError> {
         let syntax = |message: String| TrackError::Syntax { path: path.to_path_buf(), message };
+        let limit = crate::limits::MAX_TRACK_FILE_BYTES;
+        if text.len() as u64 > limit {
+            return Err(syntax(format!(
+                "the text has {} bytes, more than the limit of {limit} bytes for a track file (limits::MAX_TRACK_FILE_BYTES)",
+                text.len()
+            )));
+        }
         let table: toml::Table = toml::from_str(text).map_err(|e| syntax(e.to_string()))?;
         match table.get("track") {
             Some(toml::Value::Table(t)) => t.clone().try_into().map_err(|e: toml::de::Error| syntax(format!("in [track]: {e}"))),
