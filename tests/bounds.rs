@@ -614,6 +614,22 @@ fn spikes_and_wrong_units_are_refused() {
     );
 }
 
+/// A profile of limits::MAX_PROFILE_POINTS points (a straight head 200 mm
+/// wide in 0.01 mm steps) reads; one point more is refused at its line.
+#[test]
+fn profile_point_count_is_bounded() {
+    let csv = |n: usize| (0..n).map(|k| format!("{:.2}, 0\n", -100.0 + 0.01 * k as f64)).collect::<String>();
+    let n = limits::MAX_PROFILE_POINTS;
+    assert_eq!(parse_csv(&csv(n), Path::new("n.csv"), ProfileKind::Rail).unwrap().points.len(), n);
+    match parse_csv(&csv(n + 1), Path::new("n1.csv"), ProfileKind::Rail) {
+        Err(ProfileError::Parse { line, reason, .. }) => {
+            assert_eq!(line, n + 1);
+            assert!(reason.contains("MAX_PROFILE_POINTS"), "{reason}");
+        }
+        other => panic!("{:?}", other.map(|p| p.points.len())),
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 64, failure_persistence: None, ..ProptestConfig::default() })]
 
