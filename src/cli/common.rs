@@ -103,6 +103,8 @@ pub fn check_speed(name: &str, v: f64) -> Result<f64, String> {
     if v.is_finite() && (lo..=hi).contains(&v) {
         Ok(v)
     } else {
-        Err(format!("{name} {v}: must be a speed > 0 m/s, from {lo} to {hi} m/s (limits::MIN_SPEED, limits::MAX_SPEED)"))
+        // Extreme values in exponent form (1e300 would print 301 digits).
+        let shown = if v.is_finite() && v != 0.0 && !(1e-3..1e6).contains(&v.abs()) { format!("{v:e}") } else { format!("{v}") };
+        Err(format!("{name} {shown}: must be a speed > 0 m/s, from {lo} to {hi} m/s (limits::MIN_SPEED, limits::MAX_SPEED)"))
     }
 }
