@@ -62,36 +62,36 @@
   <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="V" valueReference="0" causality="input" variability="continuous" description="forward speed (magnitude, finite and &gt; 0), e.g. from a longitudinal train model; held over each step; the linear matrices are rebuilt when it changes, the nonlinear model keeps the wheelsets&apos; spin">
-      <Real start="20.0" unit="m/s"/>
+    <ScalarVariable name="V" valueReference="0" causality="input" variability="continuous" description="forward speed (magnitude, within min and max), e.g. from a longitudinal train model; held over each step; the linear matrices are rebuilt when it changes, the nonlinear model keeps the wheelsets&apos; spin">
+      <Real start="20.0" unit="m/s" min="0.1" max="500.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="track.y0" valueReference="1" causality="input" variability="continuous" description="lateral alignment of the track centreline under the leading wheelset; trailing wheelsets see it delayed by their distance">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="track.curvature" valueReference="2" causality="input" variability="continuous" description="track curvature, positive for a curve towards +y (left)">
-      <Real start="0.0" unit="1/m"/>
+      <Real start="0.0" unit="1/m" min="-0.1" max="0.1"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="track.cant" valueReference="3" causality="input" variability="continuous" description="track cant angle, positive raising the right (outer, for a left curve) rail">
-      <Real start="0.0" unit="rad"/>
+      <Real start="0.0" unit="rad" min="-0.25" max="0.25"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="wheelset[1].steer_torque" valueReference="4" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m"/>
+      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="wheelset[2].steer_torque" valueReference="5" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m"/>
+      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="wheelset[3].steer_torque" valueReference="6" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m"/>
+      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="wheelset[4].steer_torque" valueReference="7" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m"/>
+      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="I" valueReference="8" causality="parameter" variability="fixed" description="wheelset yaw inertia I">
@@ -434,67 +434,67 @@
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="wheelset[1].left.Fx" valueReference="93" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[1].left.Fx" valueReference="93" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="wheelset[1].left.Fy" valueReference="94" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[1].left.Fy" valueReference="94" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="wheelset[1].right.Fx" valueReference="95" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[1].right.Fx" valueReference="95" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="wheelset[1].right.Fy" valueReference="96" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[1].right.Fy" valueReference="96" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="wheelset[2].left.Fx" valueReference="97" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[2].left.Fx" valueReference="97" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="wheelset[2].left.Fy" valueReference="98" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[2].left.Fy" valueReference="98" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="wheelset[2].right.Fx" valueReference="99" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[2].right.Fx" valueReference="99" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="wheelset[2].right.Fy" valueReference="100" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[2].right.Fy" valueReference="100" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="wheelset[3].left.Fx" valueReference="101" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[3].left.Fx" valueReference="101" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="wheelset[3].left.Fy" valueReference="102" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[3].left.Fy" valueReference="102" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="wheelset[3].right.Fx" valueReference="103" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[3].right.Fx" valueReference="103" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="wheelset[3].right.Fy" valueReference="104" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[3].right.Fy" valueReference="104" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="wheelset[4].left.Fx" valueReference="105" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[4].left.Fx" valueReference="105" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="wheelset[4].left.Fy" valueReference="106" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[4].left.Fy" valueReference="106" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="wheelset[4].right.Fx" valueReference="107" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[4].right.Fx" valueReference="107" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="wheelset[4].right.Fy" valueReference="108" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[4].right.Fy" valueReference="108" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 110 -->

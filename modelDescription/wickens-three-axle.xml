@@ -62,32 +62,32 @@
   <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="V" valueReference="0" causality="input" variability="continuous" description="forward speed (magnitude, finite and &gt; 0), e.g. from a longitudinal train model; held over each step; the linear matrices are rebuilt when it changes, the nonlinear model keeps the wheelsets&apos; spin">
-      <Real start="30.0" unit="m/s"/>
+    <ScalarVariable name="V" valueReference="0" causality="input" variability="continuous" description="forward speed (magnitude, within min and max), e.g. from a longitudinal train model; held over each step; the linear matrices are rebuilt when it changes, the nonlinear model keeps the wheelsets&apos; spin">
+      <Real start="30.0" unit="m/s" min="0.1" max="500.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="track.y0" valueReference="1" causality="input" variability="continuous" description="lateral alignment of the track centreline under the leading wheelset; trailing wheelsets see it delayed by their distance">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="track.curvature" valueReference="2" causality="input" variability="continuous" description="track curvature, positive for a curve towards +y (left)">
-      <Real start="0.0" unit="1/m"/>
+      <Real start="0.0" unit="1/m" min="-0.1" max="0.1"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="track.cant" valueReference="3" causality="input" variability="continuous" description="track cant angle, positive raising the right (outer, for a left curve) rail">
-      <Real start="0.0" unit="rad"/>
+      <Real start="0.0" unit="rad" min="-0.25" max="0.25"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="wheelset[1].steer_torque" valueReference="4" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m"/>
+      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="wheelset[2].steer_torque" valueReference="5" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m"/>
+      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="wheelset[3].steer_torque" valueReference="6" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m"/>
+      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="I" valueReference="7" causality="parameter" variability="fixed" description="wheelset yaw inertia I">
@@ -358,51 +358,51 @@
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="wheelset[1].left.Fx" valueReference="74" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[1].left.Fx" valueReference="74" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="wheelset[1].left.Fy" valueReference="75" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[1].left.Fy" valueReference="75" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="wheelset[1].right.Fx" valueReference="76" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[1].right.Fx" valueReference="76" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="wheelset[1].right.Fy" valueReference="77" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[1].right.Fy" valueReference="77" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="wheelset[2].left.Fx" valueReference="78" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[2].left.Fx" valueReference="78" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="wheelset[2].left.Fy" valueReference="79" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[2].left.Fy" valueReference="79" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="wheelset[2].right.Fx" valueReference="80" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[2].right.Fx" valueReference="80" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="wheelset[2].right.Fy" valueReference="81" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[2].right.Fy" valueReference="81" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="wheelset[3].left.Fx" valueReference="82" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[3].left.Fx" valueReference="82" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="wheelset[3].left.Fy" valueReference="83" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[3].left.Fy" valueReference="83" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="wheelset[3].right.Fx" valueReference="84" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[3].right.Fx" valueReference="84" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="wheelset[3].right.Fy" valueReference="85" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[3].right.Fy" valueReference="85" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 87 -->

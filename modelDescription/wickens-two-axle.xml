@@ -62,28 +62,28 @@
   <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="V" valueReference="0" causality="input" variability="continuous" description="forward speed (magnitude, finite and &gt; 0), e.g. from a longitudinal train model; held over each step; the linear matrices are rebuilt when it changes, the nonlinear model keeps the wheelsets&apos; spin">
-      <Real start="30.0" unit="m/s"/>
+    <ScalarVariable name="V" valueReference="0" causality="input" variability="continuous" description="forward speed (magnitude, within min and max), e.g. from a longitudinal train model; held over each step; the linear matrices are rebuilt when it changes, the nonlinear model keeps the wheelsets&apos; spin">
+      <Real start="30.0" unit="m/s" min="0.1" max="500.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="track.y0" valueReference="1" causality="input" variability="continuous" description="lateral alignment of the track centreline under the leading wheelset; trailing wheelsets see it delayed by their distance">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="track.curvature" valueReference="2" causality="input" variability="continuous" description="track curvature, positive for a curve towards +y (left)">
-      <Real start="0.0" unit="1/m"/>
+      <Real start="0.0" unit="1/m" min="-0.1" max="0.1"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="track.cant" valueReference="3" causality="input" variability="continuous" description="track cant angle, positive raising the right (outer, for a left curve) rail">
-      <Real start="0.0" unit="rad"/>
+      <Real start="0.0" unit="rad" min="-0.25" max="0.25"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="wheelset[1].steer_torque" valueReference="4" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m"/>
+      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="wheelset[2].steer_torque" valueReference="5" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m"/>
+      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="I" valueReference="6" causality="parameter" variability="fixed" description="wheelset yaw inertia I (Table 7.1)">
@@ -278,35 +278,35 @@
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="wheelset[1].left.Fx" valueReference="54" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[1].left.Fx" valueReference="54" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="wheelset[1].left.Fy" valueReference="55" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[1].left.Fy" valueReference="55" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="wheelset[1].right.Fx" valueReference="56" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[1].right.Fx" valueReference="56" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="wheelset[1].right.Fy" valueReference="57" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[1].right.Fy" valueReference="57" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="wheelset[2].left.Fx" valueReference="58" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[2].left.Fx" valueReference="58" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="wheelset[2].left.Fy" valueReference="59" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[2].left.Fy" valueReference="59" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="wheelset[2].right.Fx" valueReference="60" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker), positive forward">
+    <ScalarVariable name="wheelset[2].right.Fx" valueReference="60" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="wheelset[2].right.Fy" valueReference="61" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker), positive towards +y; includes the spin part from the central contact angle, ±f23·δ0/r0, which cancels between the wheels">
+    <ScalarVariable name="wheelset[2].right.Fy" valueReference="61" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 63 -->

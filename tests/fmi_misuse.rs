@@ -138,13 +138,16 @@ fn standard_status(row: &Row, st: St) -> Option<Status> {
 
 /// wickens-three-axle with the nonlinear model on the coned geometry
 /// (`export --nonlinear`), so that it has Boolean outputs, the flange
-/// contact flags. A yaw torque of 1e300 N·m on the leading wheelset (finite,
-/// so fmi2SetReal takes it) is more than the integrator can follow (its step
-/// size underflows), so the next step ends in fmi2Discard: the stepFailed
-/// state.
+/// contact flags, and with wheel loads from roll equilibrium (a carried
+/// centre of mass 1 m above the rail). A curve of 10 m radius (the largest
+/// curvature fmi2SetReal takes) at 30 m/s asks for 90 m/s² of lateral
+/// acceleration, about twelve times the g·l/h ≈ 7.4 m/s² at which a wheel
+/// lifts, so the next step ends in fmi2Discard: the stepFailed state.
 fn nonlinear_fmu() -> Fmu {
     let mut desc = railfmu::vehicle::load("wickens-three-axle").unwrap();
-    desc.contact = Some(railfmu::vehicle::ContactSpec::coned("shen-hedrick-elkins"));
+    let mut c = railfmu::vehicle::ContactSpec::coned("shen-hedrick-elkins");
+    c.load_height = Some(1.0);
+    desc.contact = Some(c);
     let text = desc.to_toml();
     Fmu::with_resource("misuse-nonlinear", Some(&text), desc)
 }
@@ -189,8 +192,8 @@ impl Fixture {
         assert_eq!(s.get_state(&mut term), OK);
         let blob = s.serialize(term);
         assert_eq!(s.free_state(&mut term), OK);
-        assert_eq!(s.set_real(&[fmu.vr("wheelset[1].steer_torque")], &[1e300]), OK);
-        assert_eq!(s.do_step(H, H), DISCARD, "a yaw torque of 1e300 N·m: {:?}", s.log.all().last());
+        assert_eq!(s.set_real(&[fmu.vr("track.curvature")], &[railfmu::limits::MAX_CURVATURE]), OK);
+        assert_eq!(s.do_step(H, H), DISCARD, "a curve of 10 m radius at 30 m/s: {:?}", s.log.all().last());
         s.log.expect_last(DISCARD, &["fmi2DoStep", "the simulation cannot go on"]);
         grab(&s, StepF);
         assert_eq!(s.terminate(), OK);

@@ -178,7 +178,7 @@ fn run_linear(args: &Args, speed: f64, radius: f64) -> CliResult {
             println!("  {n:<24} {f:>12.2}");
         }
     }
-    println!("perfect steering (no creep forces): {}", if c.perfect_steering { "yes" } else { "no" });
+    println!("perfect steering (no longitudinal or lateral creepage): {}", if c.perfect_steering { "yes" } else { "no" });
     Ok(())
 }
 
@@ -195,7 +195,7 @@ fn run_nonlinear(args: &Args, desc: &Description, speed: f64, radii: &Radii) -> 
     if !(mu.is_finite() && mu >= 0.0) {
         return Err(format!("--mu {mu}: must be a friction coefficient >= 0").into());
     }
-    let asm = Assembly::new(desc)?;
+    let asm = desc.assemble()?;
     let model = NonlinearModel::new(&asm, contact, &args.vehicle.base_dir())?;
     let opts = Options { solver: desc.solver, ..Options::default() };
     let curve = |r: f64| Curve { curvature: 1.0 / r, cant: args.cant, speed, mu };

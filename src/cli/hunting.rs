@@ -8,7 +8,7 @@ use super::plot::{self, Chart, Series};
 use railfmu::dynamics::hunting::{self, Branch, Cycle, Diagram, Options, Outcome, PatternKind, Progress};
 use railfmu::dynamics::nonlinear::{NonlinearModel, linearise};
 use railfmu::dynamics::stability::{self, BifurcationKind};
-use railfmu::vehicle::{Assembly, ModelKind};
+use railfmu::vehicle::ModelKind;
 use std::path::PathBuf;
 
 /// Arguments of `railfmu hunting`.
@@ -120,7 +120,7 @@ pub fn run(args: &Args) -> CliResult {
             .into());
         }
     };
-    let asm = Assembly::new(&desc)?;
+    let asm = desc.assemble()?;
     let model = NonlinearModel::new(&asm, &contact, &args.vehicle.base_dir())?;
     let clearance = model.flangeway_clearance(0);
     let opts = options(args, contact.mu, clearance)?;

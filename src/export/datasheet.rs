@@ -430,7 +430,7 @@ impl Datasheet {
 
     /// The sheet of `desc` with its variable table `vars` and `guid`.
     pub fn new(desc: &Description, vars: &[Variable], guid: &str) -> Result<Datasheet, VehicleError> {
-        let asm = Assembly::new(desc)?;
+        let asm = desc.assemble()?;
         let variables: Vec<VariableRow> = vars.iter().enumerate().map(|(i, v)| VariableRow::of(i + 1, v)).collect();
         let nonlinear = is_nonlinear(desc);
         Ok(Datasheet {

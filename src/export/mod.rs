@@ -29,7 +29,7 @@ pub use documentation::{datasheet_html, documentation_html};
 pub use model_description::{MODEL_IDENTIFIER, model_description};
 
 use crate::simulation::{Variable, variables};
-use crate::vehicle::{Assembly, Description, RESOURCE_FILE, VehicleError};
+use crate::vehicle::{Description, RESOURCE_FILE, VehicleError};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -70,7 +70,7 @@ pub struct Exported {
 
 /// The variable table of `desc` (validated).
 pub fn variable_table(desc: &Description) -> Result<Vec<Variable>, VehicleError> {
-    let asm = Assembly::new(desc)?;
+    let asm = desc.assemble()?;
     Ok(variables::variables(desc, &asm))
 }
 
@@ -186,7 +186,7 @@ pub fn bundle_tables(desc: &Description, base_dir: &Path) -> Result<Bundled, Exp
     if !nonlinear || !has_tables {
         return bundle_profiles(desc, base_dir);
     }
-    let asm = Assembly::new(desc)?;
+    let asm = desc.assemble()?;
     let contact = desc.contact.as_ref().expect("checked above");
     let to_vehicle = |e: crate::dynamics::nonlinear::NonlinearError| {
         let (field, message) = match e {
