@@ -19,10 +19,10 @@ reasoning: the rails must supply the vehicle's unbalanced centripetal force,
 so the lateral forces of all axles on the track add up to
 ``sum(sumY) = -M·(V²/R - g·φ)`` (``M = sum(Q)/g``; minus: outwards on a left
 curve); the outer (right) wheel carries the larger Y/Q. When the CLI is
-available the script also prints the linear steady-curving solution of the
-same vehicle (``railfmu curving`` on the FMU's ``resources/vehicle.toml``),
-whose displacements and yaw angles the nonlinear run approaches where the
-creep forces are far from saturation.
+available the script also gives the steady-curving equilibrium of the same
+vehicle (``railfmu curving`` on the FMU's ``resources/vehicle.toml``, which
+solves the nonlinear model's equations with zero rates), which the run
+approaches once the full curve is reached.
 
 The ``wheelset[i].psi`` outputs are the yaw angles from the local radial
 direction of the track (radial: 0); the angle of attack of a wheelset to
@@ -42,13 +42,18 @@ from fmpy import read_model_description, simulate_fmu
 from railfmu_common import CLI, G, default_fmu
 
 
-def linear_curving(fmu, radius, cant, speed):
+def steady_curving(fmu, radius, cant, speed):
     """`railfmu curving` of the vehicle inside the FMU, or None without the CLI."""
     if not CLI.exists():
         return None
     with tempfile.TemporaryDirectory() as d, zipfile.ZipFile(fmu) as z:
+        # the whole of resources/: the description names its contact tables there
+        for name in z.namelist():
+            if name.startswith("resources/") and not name.endswith("/") and ".." not in name:
+                out = pathlib.Path(d) / name[len("resources/"):]
+                out.parent.mkdir(parents=True, exist_ok=True)
+                out.write_bytes(z.read(name))
         toml = pathlib.Path(d) / "vehicle.toml"
-        toml.write_bytes(z.read("resources/vehicle.toml"))
         r = subprocess.run([str(CLI), "curving", str(toml), "--radius", str(radius), "--cant", str(cant),
                             "--speed", str(speed), "--json"], capture_output=True, text=True)
     return json.loads(r.stdout) if r.returncode == 0 else None
@@ -100,7 +105,7 @@ def main():
     mass = sum(res[f"wheelset[{i}].{s}.Q"][0] for i in axles for s in ("left", "right")) / G
     a_cd = V * V / a.radius - G * a.cant
     sum_y = sum(mean[f"wheelset[{i}].sumY"] for i in axles)
-    lin = linear_curving(fmu, a.radius, a.cant, V)
+    lin = steady_curving(fmu, a.radius, a.cant, V)
     outer, inner = ("right", "left") if a.radius > 0 else ("left", "right")
     summary = {
         "fmu": str(fmu), "speed": V, "radius": a.radius, "cant": a.cant, "cant_deficiency": a_cd,
@@ -112,8 +117,8 @@ def main():
             "outer_YQ": mean[f"wheelset[{i}].{outer}.YQ"], "inner_YQ": mean[f"wheelset[{i}].{inner}.YQ"],
             "max_outer_YQ": float(np.max(res[f"wheelset[{i}].{outer}.YQ"])),
             "flange_contact": bool(np.any(res[f"wheelset[{i}].left.flange"] > 0) or np.any(res[f"wheelset[{i}].right.flange"] > 0)),
-            "linear_y": lin["wheelsets"][i - 1]["y"] if lin else None,
-            "linear_psi": lin["wheelsets"][i - 1]["psi"] if lin else None,
+            "steady_y": lin["wheelsets"][i - 1]["y"] if lin else None,
+            "steady_psi": lin["wheelsets"][i - 1]["psi"] if lin else None,
         } for i in axles],
     }
     pathlib.Path(a.output + ".json").write_text(json.dumps(summary, indent=2))
@@ -137,9 +142,9 @@ def main():
         if lin:
             w = lin["wheelsets"][i - 1]
             axs[2].axhline(-w["psi"] * 1e3, color=axs[2].lines[-1].get_color(), ls="--", lw=0.8,
-                           label=f"linear steady curving, wheelset {i}")
+                           label=f"steady curving, wheelset {i}")
             axs[3].axhline(w["y"] * 1e3, color=axs[3].lines[-1].get_color(), ls="--", lw=0.8,
-                           label=f"linear steady curving, wheelset {i}")
+                           label=f"steady curving, wheelset {i}")
     axs[1].set_ylabel("Y/Q")
     axs[2].set_ylabel("angle of attack −ψ (mrad)")
     axs[3].set_ylabel("lateral y (mm)")

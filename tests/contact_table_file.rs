@@ -993,6 +993,7 @@ fn geometry_table_out_is_the_nonlinear_models_table_bit_for_bit() {
         let o = Command::new(env!("CARGO_BIN_EXE_railfmu"))
             .args(["geometry", "--wheel", wheel.to_str().unwrap(), "--rail", data_common::profile(rail).to_str().unwrap()])
             .args(["--gauge", &gauge.to_string(), "--back-to-back", &back_to_back.to_string()])
+            .args(["--r0", &asm.wheelsets[0].r0.to_string()])
             .args(["--ymax", "0.012", "--step", "0.00005", "--table-out", out.to_str().unwrap()])
             .output()
             .unwrap();

@@ -51,6 +51,11 @@ pub struct Args {
     /// Nominal rolling radius at the tape circle, m.
     #[arg(long, default_value_t = 0.46)]
     pub radius: f64,
+    /// Central rolling radius, m, in place of --radius: the tape-circle radius is chosen so
+    /// that the wheels roll on R0 at the centre, as the nonlinear model does for a wheelset of
+    /// this r0 (with --ymax 0.012 --step 0.00005, --table-out then writes that model's table).
+    #[arg(long, conflicts_with = "radius")]
+    pub r0: Option<f64>,
     /// Rail inclination as a slope applied to the rail file (0.025 = 1:40, 0 = use as given), or `auto`:
     /// a file already inclined by more than 1:100 (detected from its head's symmetry) is used as
     /// given, an upright one is inclined 1:40.
@@ -118,7 +123,15 @@ pub fn run(args: &Args) -> CliResult {
         nominal_radius: args.radius,
         curve: CurveOptions { smoothing: args.smooth, ..CurveOptions::default() },
     };
-    let geometry = WheelsetGeometry::symmetric(&wheel, &rail, &setup)?;
+    let (geometry, setup) = match args.r0 {
+        Some(r0) => {
+            check_positive("--r0", r0)?;
+            let g = WheelsetGeometry::symmetric_for_rolling_radius(&wheel, &rail, &setup, r0)?;
+            let s = g.setup;
+            (g, s)
+        }
+        None => (WheelsetGeometry::symmetric(&wheel, &rail, &setup)?, setup),
+    };
     let options = TableOptions { ymax: args.ymax, step: args.step };
     let (report, table) = GeometryReport::compute(&geometry, &options, args.flange_angle)?;
     if let Some(path) = &args.plot {

@@ -167,6 +167,19 @@ impl WheelsetGeometry {
         Ok(Self { left: side.clone(), right: side, setup: *setup })
     }
 
+    /// Like [`WheelsetGeometry::symmetric`], with the tape-circle radius
+    /// (`setup.nominal_radius`, replaced) chosen so that the central rolling
+    /// radius — the mean of both wheels' at y = 0 — is `r0`: a wheel profile's
+    /// tape circle need not be where it touches the rail. One correction from
+    /// a first solve at `nominal_radius = r0` (the offset of the central
+    /// contact from the tape circle does not depend on the radius).
+    pub fn symmetric_for_rolling_radius(wheel: &Profile, rail: &Profile, setup: &ContactSetup, r0: f64) -> Result<Self, GeometryError> {
+        let trial = ContactSetup { nominal_radius: r0, ..*setup };
+        let central = Self::symmetric(wheel, rail, &trial)?.solve(0.0)?;
+        let above_tape = 0.5 * (central.left.rolling_radius + central.right.rolling_radius) - r0;
+        Self::symmetric(wheel, rail, &ContactSetup { nominal_radius: r0 - above_tape, ..*setup })
+    }
+
     /// Solves the contact at lateral displacement `y` (m), yaw ignored.
     pub fn solve(&self, y: f64) -> Result<WheelsetContact, GeometryError> {
         if !y.is_finite() {

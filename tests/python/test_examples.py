@@ -120,7 +120,9 @@ def test_curve_negotiation(export, tmp_path):
     deficiency): the axles' lateral forces on the track add up to
     −M·(V²/R − g·φ) (quasi-static force balance), each axle pushes outwards
     (−y), the outer (right) wheel carries the positive Y/Q; displacements
-    and yaw angles have the signs of the linear steady-curving solution."""
+    and yaw angles approach the steady-curving equilibrium `railfmu curving`
+    solves for the same vehicle (Newton on the nonlinear equations, an
+    independent path from the FMU's time integration)."""
     fmu = export(NONLINEAR_TWO_AXLE)
     line, s = run_example("curve_negotiation", fmu, tmp_path, "--stop-time", 8)
     a_cd = 40.0 ** 2 / 1200.0 - G * 0.06
@@ -132,8 +134,10 @@ def test_curve_negotiation(export, tmp_path):
         assert w["sumY"] < 0
         assert w["outer_YQ"] > 0 > w["inner_YQ"]
         assert not w["flange_contact"]
-        assert np.sign(w["psi"]) == np.sign(w["linear_psi"])
-        assert w["y"] < 0 and w["linear_y"] < 0
+        assert w["y"] < 0 and w["steady_y"] < 0
+        # the last second's mean, 6 s into the full curve (residual ≈ 0.1 %, see above)
+        assert w["y"] == pytest.approx(w["steady_y"], rel=1e-2), w
+        assert w["psi"] == pytest.approx(w["steady_psi"], rel=2e-2, abs=1e-6), w
 
 
 def test_curve_negotiation_is_mirror_symmetric(export, tmp_path):

@@ -987,11 +987,8 @@ fn profile_tables(
             continue;
         }
         let radius_field = format!("wheelset[{i}] '{}'.r0", w.name);
-        let trial = contact.contact_setup(w.r0, rotation);
-        let central = WheelsetGeometry::symmetric(&wheel, &rail, &trial).and_then(|g| g.solve(0.0)).map_err(|e| named(e, &radius_field))?;
-        let above_tape = 0.5 * (central.left.rolling_radius + central.right.rolling_radius) - w.r0;
-        let setup = contact.contact_setup(w.r0 - above_tape, rotation);
-        let geo = WheelsetGeometry::symmetric(&wheel, &rail, &setup).map_err(|e| named(e, &radius_field))?;
+        let setup = contact.contact_setup(w.r0, rotation);
+        let geo = WheelsetGeometry::symmetric_for_rolling_radius(&wheel, &rail, &setup, w.r0).map_err(|e| named(e, &radius_field))?;
         let table = Arc::new(ContactTable::build(&geo, &contact.table_options()).map_err(|e| named(e, &radius_field))?);
         built.push((w.r0, table.clone()));
         out.push(table);
