@@ -41,20 +41,41 @@ pub fn track_for_embedding(path: &Path) -> Result<TrackSpec, String> {
     Ok(spec)
 }
 
+/// Installs the handler of SIGINT, SIGTERM and SIGHUP for this process:
+/// it removes the part files and scratch folders still being written
+/// ([`export::write::remove_unfinished`]), says so, and exits with status
+/// 130. For the commands that write files; the FMU library never installs one.
+pub fn remove_unfinished_on_interrupt() {
+    // A second call finds a handler in place, which does the same.
+    let _ = ctrlc::set_handler(|| {
+        for p in export::write::remove_unfinished() {
+            eprintln!("interrupted: removed {}", p.display());
+        }
+        eprintln!("interrupted");
+        std::process::exit(130);
+    });
+}
+
 /// Runs the command.
 pub fn run(args: &Args) -> CliResult {
+    remove_unfinished_on_interrupt();
     let mut desc = args.vehicle.load()?;
     if let Some(p) = &args.track {
         desc.track = Some(track_for_embedding(p)?);
     }
     let out = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.fmu", desc.name)));
+    // Refused before the FMU is written, so that a bad second target leaves nothing.
+    if let Some(p) = &args.model_description {
+        export::write::check_target(p).map_err(|err| format!("--model-description: cannot write {}: {err}", p.display()))?;
+    }
     let lib = export::find_library(args.library.as_deref());
     let e = export::write_fmu_in(&desc, &args.vehicle.base_dir(), &lib, &out)?;
     if let Some(p) = &args.model_description {
         // The description as the FMU holds it (paths rewritten), so that the
         // file's GUID is the FMU's.
         let (stored, _) = export::bundle(&desc, &args.vehicle.base_dir())?;
-        std::fs::write(p, export::model_description_of(&stored)?).map_err(|err| format!("cannot write {}: {err}", p.display()))?;
+        export::write::write_file(p, export::model_description_of(&stored)?.as_bytes())
+            .map_err(|err| format!("--model-description: cannot write {}: {err}", p.display()))?;
     }
     let track = match &desc.track {
         Some(t) => format!(", with a track of {} sections", t.sections.len()),

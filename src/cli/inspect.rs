@@ -23,6 +23,7 @@ pub struct Args {
 
 /// Runs the command: the exit status is 1 when a check fails.
 pub fn run(a: &Args) -> CliResult {
+    super::export::remove_unfinished_on_interrupt();
     let report = inspect::inspect(&a.fmu);
     if a.json {
         println!("{}", serde_json::to_string_pretty(&report)?);

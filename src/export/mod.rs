@@ -15,14 +15,16 @@
 //! - `binaries/linux64/railfmu.so`, the cdylib itself.
 //!
 //! No file of the FMU holds a path of the machine that built it (only the
-//! binary's debug information does). The file appears atomically: it is
-//! written under a temporary name in the target folder and renamed when
-//! complete, so a failed export leaves nothing. [`inspect`] reads an FMU back.
+//! binary's debug information does). The file appears atomically and only
+//! as a regular file ([`write`]): it is written under a temporary name in
+//! the target folder and renamed when complete, so a failed export leaves
+//! nothing. [`inspect`] reads an FMU back.
 
 pub mod datasheet;
 mod documentation;
 pub mod inspect;
 pub mod model_description;
+pub mod write;
 
 pub use datasheet::Datasheet;
 pub use documentation::{datasheet_html, documentation_html};
@@ -30,7 +32,6 @@ pub use model_description::{MODEL_IDENTIFIER, model_description};
 
 use crate::simulation::{Variable, variables};
 use crate::vehicle::{Assembly, Description, RESOURCE_FILE, VehicleError};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// Why an export failed.
@@ -47,13 +48,14 @@ pub enum ExportError {
         /// The I/O error.
         source: std::io::Error,
     },
-    /// Writing the FMU failed; nothing was left behind.
+    /// Writing the FMU failed, or its path names no regular file; nothing
+    /// was left behind.
     #[error("cannot write {path}: {source}")]
     Write {
         /// The FMU path.
         path: PathBuf,
-        /// The I/O or zip error.
-        source: std::io::Error,
+        /// What failed.
+        source: write::WriteError,
     },
 }
 
@@ -160,12 +162,26 @@ pub fn bundle_profiles(desc: &Description, base_dir: &Path) -> Result<Bundled, E
                 })?;
                 let name = Path::new(p).file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "profile".into());
                 let inside = format!("profiles/{}", profile_name(if field.ends_with("wheel") { "wheel" } else { "rail" }, &name));
+                check_inside(field, &inside)?;
                 files.push((format!("resources/{inside}"), data));
                 *slot = Some(inside);
             }
         }
     }
     Ok((d, files))
+}
+
+/// Refuses a file name that the vehicle's `field` gives a file inside the
+/// FMU (`resources/<inside>`) when an FMU may not hold it (a backslash, a
+/// colon, a control character…: [`inspect::names::check_entry_name`]), so
+/// that every FMU railfmu writes passes `railfmu inspect`.
+fn check_inside(field: &str, inside: &str) -> Result<(), ExportError> {
+    inspect::names::check_resource_path(inside).map_err(|why| {
+        ExportError::Vehicle(VehicleError::Field {
+            field: field.into(),
+            message: format!("the file name gives {inside:?} inside the FMU, which an FMU may not hold: it {why}; rename the file"),
+        })
+    })
 }
 
 /// Folder of `resources/` that holds the measured alignment file of an
@@ -195,6 +211,7 @@ pub fn bundle_track(desc: &Description, base_dir: &Path) -> Result<Bundled, Expo
         })?;
         let name = file.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "alignment.csv".into());
         let inside = format!("{TRACK_FOLDER}/{name}");
+        check_inside("track.irregularity.file", &inside)?;
         files.push((format!("resources/{inside}"), data));
         *file = PathBuf::from(inside);
     }
@@ -208,6 +225,15 @@ pub fn bundle(desc: &Description, base_dir: &Path) -> Result<Bundled, ExportErro
     let (d, track_files) = bundle_track(&d, base_dir)?;
     files.extend(track_files);
     Ok((d, files))
+}
+
+/// The files of the FMU's `resources/` folder (name inside the FMU,
+/// contents): the vehicle file as stored and the files it names
+/// (`named`, from [`bundle`]). Every resource of the FMU is added here.
+fn resource_files(stored: &Description, named: Vec<(String, Vec<u8>)>) -> Vec<(String, Vec<u8>)> {
+    let mut files = vec![(format!("resources/{RESOURCE_FILE}"), stored.to_toml().into_bytes())];
+    files.extend(named);
+    files
 }
 
 /// Writes the FMU of `desc` to `out`, with `library` as its binary; profile
@@ -226,35 +252,12 @@ pub fn write_fmu_in(desc: &Description, base_dir: &Path, library: &Path, out: &P
     let lib = std::fs::read(library).map_err(|source| ExportError::Library { path: library.to_path_buf(), source })?;
     let mut files: Vec<(String, Vec<u8>)> = vec![
         ("modelDescription.xml".into(), model_description(desc, &vars, &guid).into_bytes()),
-        (format!("resources/{RESOURCE_FILE}"), desc.to_toml().into_bytes()),
         ("documentation/index.html".into(), documentation_html(desc, &vars, &guid).into_bytes()),
         ("documentation/LICENSE.txt".into(), include_bytes!("../../fmu-template/LICENSE.txt").to_vec()),
         (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), lib),
     ];
-    files.extend(profiles);
-    let write_err = |source: std::io::Error| ExportError::Write { path: out.to_path_buf(), source };
-    let dir = match out.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let file_name = out.file_name().ok_or_else(|| write_err(std::io::Error::other("the output path has no file name")))?;
-    let tmp = dir.join(format!(".{}.part-{}", file_name.to_string_lossy(), std::process::id()));
-    let result = (|| -> std::io::Result<()> {
-        let f = std::fs::File::create(&tmp)?;
-        let mut zip = zip::ZipWriter::new(f);
-        let opts = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
-        for (name, data) in &files {
-            zip.start_file(name.as_str(), opts).map_err(std::io::Error::other)?;
-            zip.write_all(data)?;
-        }
-        let f = zip.finish().map_err(std::io::Error::other)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, out)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(write_err(e));
-    }
+    files.extend(resource_files(desc, profiles));
+    write::write_zip(out, &files).map_err(|source| ExportError::Write { path: out.to_path_buf(), source })?;
     Ok(Exported { path: out.to_path_buf(), guid, variables: vars.len() })
 }
 

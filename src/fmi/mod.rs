@@ -9,6 +9,7 @@
 //! | module | job |
 //! |---|---|
 //! | [`abi`] | the 34 `extern "C"` functions: raw arguments → safe values → one call into an instance |
+//! | [`functions`] | their names, for the checks of an FMU's binary |
 //! | [`machine`] | the states and, per function, the states it is allowed in |
 //! | [`instance`] | one instance: state, logger copy, simulation; every function's logic |
 //! | [`fmustate`] | saved FMU states and their serialised form |
@@ -61,6 +62,7 @@
 
 pub mod abi;
 pub mod fmustate;
+pub mod functions;
 pub mod instance;
 pub mod log;
 pub mod machine;
