@@ -543,7 +543,7 @@ fn inspect_reads_boolean_starts_and_units_by_type() {
     for (bad, why) in
         [("<Boolean start=\"yes\"/>", "is not a Boolean (true, false, 1 or 0)"), ("<Real start=\"true\"/>", "is not a number")]
     {
-        let e = parse_model_description(&xml(&var("bad", bad))).unwrap_err();
+        let e = parse_model_description(&xml(&var("bad", bad))).unwrap_err().to_string();
         assert!(e.contains("variable bad") && e.contains(why), "{bad}: {e}");
     }
 }

@@ -6,8 +6,9 @@
 //! the number of entries; every name ([`super::names::check_entry_name`]);
 //! no symbolic link, no two names for one file; the sizes the entries
 //! declare, each and in all. [`Archive::read`] then decompresses one entry
-//! with a `take()` limit (the declared size may lie) and counts the bytes
-//! against the total of [`MAX_TOTAL_BYTES`].
+//! with a `take()` limit (the declared size may lie: the zip reader stops
+//! at the declared size, the `take()` at the limit, whichever comes first)
+//! and counts the bytes against the total of [`MAX_TOTAL_BYTES`].
 
 use super::limits::{Limit, MAX_DIRECTORY_BYTES, MAX_ENTRIES, MAX_ENTRY_BYTES, MAX_FMU_BYTES, MAX_TOTAL_BYTES};
 use super::names::{NameError, check_entry_name, duplicates};
@@ -88,6 +89,15 @@ pub enum ArchiveError {
         name: String,
         /// The limit.
         limit: Limit,
+        /// What its header declares, bytes.
+        declared: u64,
+    },
+    /// An entry decompresses to more than its header declares (the zip
+    /// reader stops there).
+    #[error("entry {name} decompresses to more than the {declared} bytes its header declares (reading stopped there)")]
+    Lying {
+        /// The entry.
+        name: String,
         /// What its header declares, bytes.
         declared: u64,
     },
@@ -234,6 +244,14 @@ impl Archive {
         }
         if data.len() as u64 > budget {
             return Err(ArchiveError::TotalExceeded { name: name.to_string() });
+        }
+        // The zip reader stops, with an InvalidData error saying so, at
+        // the first byte beyond the declared size.
+        if let Err(e) = &read
+            && e.kind() == std::io::ErrorKind::InvalidData
+            && e.to_string().contains("declared uncompressed size")
+        {
+            return Err(ArchiveError::Lying { name: name.to_string(), declared: entry.declared_size });
         }
         read.map_err(|e| unreadable(&e.to_string()))?;
         Ok(data)
