@@ -104,6 +104,44 @@ fn a_gigabyte_of_zeros_is_refused_within_the_memory_bound() {
     }
 }
 
+/// The most an FMU may hold: three large entries (of zeros, declared
+/// honestly, each about 57 MiB: what MAX_TOTAL_BYTES leaves beside the
+/// FMU's own files, divided by three) pass the archive's limits, and inspect reads each to scan it,
+/// one at a time, within the memory bound; a fourth passes
+/// MAX_TOTAL_BYTES by what the entries declare and is refused before any
+/// is read.
+#[test]
+fn entries_just_under_the_limits_stay_within_the_memory_bound() {
+    let s = Scratch::new("under");
+    let dir = &s.0;
+    let (_, good) = good_fmu(dir, "wickens-wheelset");
+    // Whole MiB, so that three fit beside the FMU's own files and four do not.
+    let own: u64 = good.iter().map(|(_, d)| d.len() as u64).sum();
+    let size = ((limits::MAX_TOTAL_BYTES - own) / 3) >> 20 << 20;
+    assert!(size <= limits::MAX_ENTRY_BYTES && own + 4 * size > limits::MAX_TOTAL_BYTES, "{own} + 4 × {size}");
+    let big = dir.join("big.zip");
+    zeros_archive(&big, size);
+    for n in [3usize, 4] {
+        let fmu = dir.join(format!("{n}-entries.fmu"));
+        let mut src = zip::ZipArchive::new(std::fs::File::open(&big).unwrap()).unwrap();
+        let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
+        let opts = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+        for (name, data) in &good {
+            z.start_file(name.as_str(), opts).unwrap();
+            z.write_all(data).unwrap();
+        }
+        for i in 0..n {
+            z.raw_copy_file_rename(src.by_index_raw(0).unwrap(), format!("documentation/zeros-{i}.bin")).unwrap();
+        }
+        z.finish().unwrap();
+        if n == 3 {
+            inspect_gives(dir, &fmu, 0, "ok   paths: no absolute path in any text file");
+        } else {
+            inspect_gives(dir, &fmu, 1, &format!("zip: {} is refused: the entries declare", fmu.display()));
+        }
+    }
+}
+
 /// A vehicle file of 100 MB (it took 2.3 GB) and one just over the vehicle
 /// file's own limit: both refused before they are parsed.
 #[test]
@@ -672,6 +710,100 @@ fn export_removes_only_its_own_stale_part_files() {
         assert_eq!(std::fs::read(dir.join(k)).unwrap(), b"someone else's", "{k} is kept");
     }
     assert!(folder.is_dir(), "a folder is never removed");
+}
+
+/// A good FMU with profiles, exported by the CLI into `dir`, and its entries.
+fn profiled_fmu(dir: &Path) -> (std::path::PathBuf, Files) {
+    let prof = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/profiles");
+    let fmu = dir.join("profiled.fmu");
+    let r = std::process::Command::new(cli())
+        .args(["export", "wickens-three-axle", "--wheel"])
+        .arg(prof.join("MBench_S1002_coars.prw"))
+        .arg("--rail")
+        .arg(prof.join("MBench_UIC60_coars.prr"))
+        .arg("-o")
+        .arg(&fmu)
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let files = read_zip(&fmu);
+    (fmu, files)
+}
+
+/// The embedded vehicle file names its wheel profile `../../evil.prw` (the
+/// file sits beside the FMU, where a careless reader would find it): the
+/// profiles check fails naming the field, nothing builds from outside, and
+/// `inspect --vehicle` refuses to write anything. A write-back onto a FIFO
+/// is refused like an export onto one, before any profile is written.
+#[test]
+fn inspect_vehicle_reads_and_writes_only_inside() {
+    use std::os::unix::fs::FileTypeExt;
+    let s = Scratch::new("writeback");
+    let dir = &s.0;
+    let (good_fmu, good) = profiled_fmu(dir);
+    let toml = String::from_utf8(good.iter().find(|(n, _)| n == "resources/vehicle.toml").unwrap().1.clone()).unwrap();
+    let line = "wheel = \"profiles/wheel-MBench_S1002_coars.prw\"";
+    assert!(toml.contains(line), "the exported vehicle names its wheel profile so");
+    let evil = toml.replace(line, "wheel = \"../../evil.prw\"");
+    let fmu = dir.join("sub/evil.fmu");
+    std::fs::create_dir_all(fmu.parent().unwrap()).unwrap();
+    write_zip(&fmu, &with_entry(&good, "resources/vehicle.toml", evil.into_bytes()));
+    std::fs::copy(std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/profiles/MBench_S1002_coars.prw"), dir.join("evil.prw"))
+        .unwrap();
+    let out = inspect_gives(
+        dir,
+        &fmu,
+        1,
+        "profiles: contact.wheel = \"../../evil.prw\" is not a relative path inside resources/: holds a '..' part",
+    );
+    assert!(!out.contains("builds:"), "nothing is built from a file outside the FMU: {out}");
+    let back = dir.join("back");
+    std::fs::create_dir(&back).unwrap();
+    let r = std::process::Command::new(cli()).arg("inspect").arg(&fmu).arg("--vehicle").arg(back.join("v.toml")).output().unwrap();
+    let stderr = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        !r.status.success() && stderr.contains("contact.wheel = \"../../evil.prw\" is not a relative path inside resources/"),
+        "{stderr}"
+    );
+    assert_eq!(std::fs::read_dir(&back).unwrap().count(), 0, "nothing written back");
+
+    let fifo = back.join("v.toml");
+    assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let r = std::process::Command::new(cli()).arg("inspect").arg(&good_fmu).arg("--vehicle").arg(&fifo).output().unwrap();
+    let stderr = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success() && stderr.contains("it is a FIFO (named pipe)"), "{stderr}");
+    assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
+    let left: Vec<String> = std::fs::read_dir(&back).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).collect();
+    assert_eq!(left, ["v.toml"], "no profile written back beside a refused vehicle file");
+}
+
+/// A profile whose file name an FMU may not hold (a colon: a drive letter
+/// or stream name on Windows; a backslash) is refused by export naming the
+/// field, instead of writing an FMU that inspect then refuses.
+#[test]
+fn export_refuses_file_names_an_fmu_may_not_hold() {
+    let s = Scratch::new("badnames");
+    let dir = &s.0;
+    let prof = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/profiles");
+    for (name, why) in [("a:b.prw", "holds ':'"), ("a\\b.prw", "holds a backslash")] {
+        std::fs::copy(prof.join("MBench_S1002_coars.prw"), dir.join(name)).unwrap();
+        let r = std::process::Command::new(cli())
+            .args(["export", "wickens-three-axle", "--wheel", name, "--rail"])
+            .arg(prof.join("MBench_UIC60_coars.prr"))
+            .args(["-o", "x.fmu"])
+            .current_dir(dir)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&r.stderr);
+        assert!(!r.status.success(), "{name}: {stderr}");
+        assert!(
+            stderr
+                .contains(&format!("contact.wheel: the file name gives \"profiles/wheel-{}\" inside the FMU", name.replace('\\', "\\\\"))),
+            "{stderr}"
+        );
+        assert!(stderr.contains(why), "{stderr}");
+        assert!(!dir.join("x.fmu").exists());
+    }
 }
 
 mod properties {

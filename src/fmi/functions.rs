@@ -1,6 +1,6 @@
 //! The names of the functions this library exports: the FMI 2.0 common
-//! functions, then those of co-simulation (FMI 2.0.x §2.1 and §4.2), in the
-//! order of [`super::abi`]. `railfmu inspect` looks for each of them in an
+//! functions, then those of co-simulation (FMI 2.0.x §2.1 and §4.2), each
+//! defined in [`super::abi`]. `railfmu inspect` looks for each of them in an
 //! FMU's binary.
 
 /// The 34 functions an FMI 2.0 co-simulation binary exports, by C name.
@@ -40,3 +40,24 @@ pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
 ];
+
+#[cfg(test)]
+mod tests {
+    /// The list is the set of functions abi.rs exports (read from its
+    /// source: each `pub extern "C" fn` or `pub unsafe extern "C" fn`).
+    #[test]
+    fn the_list_is_what_abi_exports() {
+        let source = include_str!("abi.rs");
+        let mut exported: Vec<&str> = source
+            .lines()
+            .filter_map(|l| {
+                l.trim_start().strip_prefix("pub extern \"C\" fn ").or_else(|| l.trim_start().strip_prefix("pub unsafe extern \"C\" fn "))
+            })
+            .map(|rest| rest.split('(').next().unwrap_or(rest))
+            .collect();
+        exported.sort();
+        let mut listed = super::FMI2_CS_FUNCTIONS.to_vec();
+        listed.sort();
+        assert_eq!(exported, listed);
+    }
+}

@@ -6,7 +6,7 @@ use super::archive::{Archive, ArchiveError};
 use super::checks::vehicle_entry;
 use super::limits::Limit;
 use super::names::check_resource_path;
-use crate::export::write::{WriteError, write_file};
+use crate::export::write::{WriteError, check_target, write_file};
 use crate::vehicle::{Description, VehicleError};
 use std::path::{Path, PathBuf};
 
@@ -123,6 +123,11 @@ pub fn write_vehicle(fmu: &Path, out: &Path) -> Result<Vec<PathBuf>, InspectErro
         )));
     }
     files.push((out.to_path_buf(), toml.into_bytes()));
+    // Every target is checked before the first is written, so that a
+    // refused one leaves nothing written.
+    for (path, _) in &files {
+        check_target(path).map_err(|source| InspectError::Write { path: path.clone(), source })?;
+    }
     let mut written = Vec::new();
     for (path, data) in files {
         write_file(&path, &data).map_err(|source| InspectError::Write { path: path.clone(), source })?;
