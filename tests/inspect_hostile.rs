@@ -777,6 +777,33 @@ fn inspect_vehicle_reads_and_writes_only_inside() {
     assert_eq!(left, ["v.toml"], "no profile written back beside a refused vehicle file");
 }
 
+/// Texts of the FMU reach the terminal without their control characters
+/// (a vehicle description holding ESC [2J, "clear the screen", and a bell):
+/// the report shows them as `\u{1b}`, `\u{7}`. A FIFO, a folder or a
+/// device given as the FMU is refused as not a regular file, without
+/// waiting for a writer.
+#[test]
+fn inspect_prints_no_control_characters_and_reads_only_files() {
+    let s = Scratch::new("terminal");
+    let dir = &s.0;
+    let (_, good) = good_fmu(dir, "wickens-three-axle");
+    let toml = String::from_utf8(good.iter().find(|(n, _)| n == "resources/vehicle.toml").unwrap().1.clone()).unwrap();
+    let first = toml.lines().find(|l| l.starts_with("description = ")).unwrap();
+    let evil = toml.replacen(first, "description = \"\\u001b[2Jcleared\\u0007\"", 1);
+    let fmu = dir.join("escape.fmu");
+    write_zip(&fmu, &with_entry(&good, "resources/vehicle.toml", evil.into_bytes()));
+    // The GUID no longer matches the edited vehicle file.
+    let out = inspect_gives(dir, &fmu, 1, "guid: modelDescription.xml has GUID");
+    assert!(!out.chars().any(|c| c.is_control() && c != '\n' && c != '\t'), "a control character reached the terminal");
+    assert!(out.contains("\\u{1b}[2Jcleared\\u{7}"), "{out}");
+
+    let fifo = dir.join("pipe.fmu");
+    assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    for target in [fifo.as_path(), dir.as_path(), Path::new("/dev/zero")] {
+        inspect_gives(dir, target, 1, &format!("zip: {} is refused: not a regular file", target.display()));
+    }
+}
+
 /// A profile whose file name an FMU may not hold (a colon: a drive letter
 /// or stream name on Windows; a backslash) is refused by export naming the
 /// field, instead of writing an FMU that inspect then refuses.

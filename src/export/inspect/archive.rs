@@ -173,6 +173,10 @@ pub struct Archive {
 impl Archive {
     /// Opens the FMU at `path` and checks it as the module documentation says.
     pub fn open(path: &Path) -> Result<Archive, ArchiveError> {
+        // Looked at before it is opened: opening a FIFO would wait for a writer.
+        if !std::fs::metadata(path)?.is_file() {
+            return Err(ArchiveError::NotAFile);
+        }
         let file = std::fs::File::open(path)?;
         let meta = file.metadata()?;
         if !meta.is_file() {
