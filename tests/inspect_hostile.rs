@@ -901,6 +901,30 @@ mod properties {
             prop_assert!(duplicates([lower.as_str(), other.as_str()]).is_empty());
         }
 
+        /// An entry whose headers declare any size: read back, it is its
+        /// bytes exactly when it holds no more than it declares, and refused
+        /// naming the declared size when it holds more.
+        #[test]
+        fn entries_read_back_as_declared_or_are_refused(data in prop::collection::vec(0u8..4, 0..3000), declared in 0u32..4000) {
+            use railfmu::export::inspect::archive::{Archive, ArchiveError};
+            use railfmu::export::inspect::limits::Limit;
+            let path = std::env::temp_dir().join(format!("railfmu-hostile-declared-{}-{:?}.zip", std::process::id(), std::thread::current().id()));
+            super::write_zip(&path, &[("a.bin".to_string(), data.clone())]);
+            let mut bytes = std::fs::read(&path).unwrap();
+            super::set_declared_size(&mut bytes, "a.bin", declared);
+            std::fs::write(&path, bytes).unwrap();
+            let read = Archive::open(&path).and_then(|mut z| z.read("a.bin", Limit::EntryBytes));
+            std::fs::remove_file(&path).unwrap();
+            if data.len() as u64 <= u64::from(declared) {
+                prop_assert_eq!(read.unwrap(), data);
+            } else {
+                match read {
+                    Err(ArchiveError::Lying { declared: d, .. }) => prop_assert_eq!(d, u64::from(declared)),
+                    other => prop_assert!(false, "{} bytes declared as {}: {:?}", data.len(), declared, other.map(|d| d.len())),
+                }
+            }
+        }
+
         /// A PE DLL exporting any subset of the FMI functions (and other
         /// names): accepted exactly when it has all 34, else the missing
         /// ones are named in the standard's order.
