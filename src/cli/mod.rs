@@ -11,6 +11,7 @@ pub mod hunting;
 pub mod inspect;
 pub mod model_description;
 pub mod plot;
+pub mod progress;
 pub mod root_locus;
 pub mod simulate;
 pub mod stability_map;

@@ -1,13 +1,15 @@
-//! `railfmu stability-map`: stability over two parameters, in parallel.
+//! `railfmu stability-map`: stability over two parameters, in parallel: the
+//! class and margin at one speed, or the bifurcation speed V_B; as a table,
+//! JSON (with the contour lines) or a plot with a colour bar.
 
 use super::CliResult;
 use super::common::{VehicleArgs, check_speed};
-use plotters::prelude::*;
+use super::plot;
+use super::progress::Progress;
 use railfmu::dynamics::{LinearModel, stability};
-use railfmu::vehicle::Assembly;
+use railfmu::vehicle::{Assembly, Description, Params};
 use rayon::prelude::*;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Arguments of `railfmu stability-map`.
 #[derive(Debug, clap::Args)]
@@ -29,10 +31,12 @@ pub struct Args {
     /// Highest speed searched with --vb, m/s.
     #[arg(long, default_value_t = 150.0)]
     pub vmax: f64,
-    /// Write a plot (.png or .svg).
+    /// Write a plot (.png or .svg): the margin (with --speed) or V_B in
+    /// colour with a colour bar and contour lines.
     #[arg(long)]
     pub plot: Option<PathBuf>,
-    /// Print JSON.
+    /// Print JSON (the grid, the margins with --speed, the contour lines);
+    /// no progress bar.
     #[arg(long)]
     pub json: bool,
 }
@@ -58,17 +62,83 @@ fn parse_axis(opt: &str, s: &str) -> Result<Axis, String> {
     Ok(Axis { name: name.trim().to_string(), values: (0..n).map(|k| lo + (hi - lo) * k as f64 / (n - 1) as f64).collect() })
 }
 
-/// Stability class at one speed.
-fn classify(model: &LinearModel, v: f64) -> char {
+/// Stability class at one speed (S, O or D) and the margin: the largest
+/// real part of the eigenvalues, 1/s (> 0 unstable).
+fn classify(model: &LinearModel, v: f64) -> (char, f64) {
     let ev = railfmu::dynamics::eigen::matrix_eigenvalues(&model.state_matrix(v));
+    let margin = ev.iter().map(|e| e.re).fold(f64::NEG_INFINITY, f64::max);
     let unstable: Vec<_> = ev.iter().filter(|e| e.re > 0.0).collect();
-    if unstable.is_empty() {
+    let class = if unstable.is_empty() {
         'S'
     } else if unstable.iter().any(|e| e.im.abs() < 1e-9 * e.norm().max(1e-12)) {
         'D'
     } else {
         'O'
+    };
+    (class, margin)
+}
+
+/// One cell's result: the class and margin at `--speed`, or V_B.
+#[derive(Debug, Clone, Copy)]
+struct Cell {
+    class: char,
+    margin: f64,
+    /// Lowest destabilising bifurcation speed, m/s; infinite: none up to --vmax.
+    vb: f64,
+}
+
+/// Everything a map shows: the axes, the cells and the contour lines.
+struct Grid {
+    x: Axis,
+    y: Axis,
+    cells: Vec<Cell>,
+    speed: Option<f64>,
+    vmax: f64,
+}
+
+impl Grid {
+    fn at(&self, i: usize, j: usize) -> Cell {
+        self.cells[j * self.x.values.len() + i]
     }
+
+    /// The mapped quantity in SI (NaN: no V_B up to --vmax).
+    fn values(&self) -> Vec<f64> {
+        self.cells
+            .iter()
+            .map(|c| {
+                if self.speed.is_some() {
+                    c.margin
+                } else if c.vb.is_finite() {
+                    c.vb
+                } else {
+                    f64::NAN
+                }
+            })
+            .collect()
+    }
+
+    /// Contour levels with their labels: the margin's zero line at a
+    /// speed, else round V_B levels across the mapped range.
+    fn contours(&self) -> Vec<plot::Contour> {
+        let values = self.values();
+        if self.speed.is_some() {
+            let (lo, hi) = finite_range(&values);
+            return if lo < 0.0 && hi > 0.0 {
+                vec![plot::Contour { level: 0.0, label: "margin 0: stability boundary".into() }]
+            } else {
+                Vec::new()
+            };
+        }
+        let (lo, hi) = finite_range(&values);
+        plot::nice_levels(lo, hi, 6)
+            .into_iter()
+            .map(|l| plot::Contour { level: l, label: format!("{} m/s", plot::tick_label(l, hi - lo)) })
+            .collect()
+    }
+}
+
+fn finite_range(v: &[f64]) -> (f64, f64) {
+    v.iter().filter(|x| x.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(*x), hi.max(*x)))
 }
 
 /// Runs the command.
@@ -92,12 +162,12 @@ pub fn run(args: &Args) -> CliResult {
         _ => return Err("give either --speed V or --vb".into()),
     };
     let vmax = check_speed("--vmax", args.vmax)?;
+    if let Some(p) = &args.plot {
+        plot::format_of("--plot", p)?;
+    }
     let cells: Vec<(usize, usize)> = (0..ay.values.len()).flat_map(|j| (0..ax.values.len()).map(move |i| (i, j))).collect();
-    let done = AtomicUsize::new(0);
-    // Progress on stderr when a person watches it.
-    let show = std::io::IsTerminal::is_terminal(&std::io::stderr());
-    let total = cells.len();
-    let results: Vec<Result<(char, f64), String>> = cells
+    let progress = Progress::new("stability-map", cells.len(), "cells", args.json);
+    let results: Vec<Result<Cell, String>> = cells
         .par_iter()
         .map(|&(i, j)| {
             let mut d = base.clone();
@@ -105,148 +175,148 @@ pub fn run(args: &Args) -> CliResult {
             d.set(&ay.name, ay.values[j]).map_err(|e| e.to_string())?;
             let asm = Assembly::new(&d).map_err(|e| e.to_string())?;
             let model = LinearModel::new(&asm);
-            let r = match speed {
-                Some(v) => (classify(&model, v), f64::NAN),
+            let cell = match speed {
+                Some(v) => {
+                    let (class, margin) = classify(&model, v);
+                    Cell { class, margin, vb: f64::NAN }
+                }
                 None => {
                     let vb = stability::critical_speeds(&model, vmax).into_iter().find(|b| b.destabilising).map(|b| b.speed);
-                    (' ', vb.unwrap_or(f64::INFINITY))
+                    Cell { class: ' ', margin: f64::NAN, vb: vb.unwrap_or(f64::INFINITY) }
                 }
             };
-            let k = done.fetch_add(1, Ordering::Relaxed) + 1;
-            if show && (k % (total / 50).max(1) == 0 || k == total) {
-                eprint!("\rstability-map: {k}/{total} ({:.0} %)", 100.0 * k as f64 / total as f64);
-            }
-            Ok(r)
+            progress.inc(1);
+            Ok(cell)
         })
         .collect();
-    if show {
-        eprintln!();
+    progress.finish();
+    let grid = Grid { cells: results.into_iter().collect::<Result<_, _>>()?, x: ax, y: ay, speed, vmax };
+    if let Some(bad) = grid.cells.iter().find(|c| speed.is_some() && !c.margin.is_finite()) {
+        return Err(format!("the eigenvalues of a cell are not finite (margin {}): check the parameter ranges", bad.margin).into());
     }
-    let results: Vec<(char, f64)> = results.into_iter().collect::<Result<_, _>>()?;
-    let at = |i: usize, j: usize| results[j * ax.values.len() + i];
-
+    let contours = grid.contours();
     if args.json {
-        let grid: Vec<Vec<serde_json::Value>> = (0..ay.values.len())
-            .map(|j| {
-                (0..ax.values.len())
-                    .map(|i| {
-                        let (c, vb) = at(i, j);
-                        if speed.is_some() {
-                            serde_json::json!(c.to_string())
-                        } else if vb.is_finite() {
-                            serde_json::json!(vb)
-                        } else {
-                            serde_json::Value::Null
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
-        let out = serde_json::json!({"vehicle": base.name, "x": {"name": ax.name, "values": ax.values},
-            "y": {"name": ay.name, "values": ay.values}, "speed": speed, "vmax": vmax,
-            "quantity": if speed.is_some() { "class" } else { "vb" }, "grid": grid});
-        println!("{}", serde_json::to_string(&out)?);
+        print_json(&base.name, &grid, &contours)?;
     } else {
-        println!(
-            "{} {}; rows {} (top = highest), columns {}",
-            base.name,
-            match speed {
-                Some(v) => format!("at V = {v} m/s: S stable, O oscillatory, D divergence"),
-                None => format!("V_B in m/s up to {vmax} ('-' none)"),
-            },
-            ay.name,
-            ax.name
-        );
-        for j in (0..ay.values.len()).rev() {
-            let row: String = (0..ax.values.len())
-                .map(|i| {
-                    let (c, vb) = at(i, j);
-                    if speed.is_some() {
-                        format!("{c}")
-                    } else if vb.is_finite() {
-                        format!("{vb:6.1} ")
-                    } else {
-                        "     - ".into()
-                    }
-                })
-                .collect();
-            println!("{:>12.4e} | {row}", ay.values[j]);
-        }
+        print_table(&base.name, &grid);
     }
     if let Some(path) = &args.plot {
-        draw_map(path, &base.name, &ax, &ay, speed, vmax, &at).map_err(|e| format!("cannot write plot {}: {e}", path.display()))?;
+        plot::write_map(path, &map_of(&base, &grid, contours, nominal_mark(&base, &grid)?))?;
         eprintln!("wrote {}", path.display());
     }
     Ok(())
 }
 
-fn draw_map(
-    path: &std::path::Path,
-    name: &str,
-    ax: &Axis,
-    ay: &Axis,
-    speed: Option<f64>,
-    vmax: f64,
-    at: &dyn Fn(usize, usize) -> (char, f64),
-) -> Result<(), Box<dyn std::error::Error>> {
-    let svg = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"));
-    let size = (900, 700);
-    if svg {
-        render(SVGBackend::new(path, size).into_drawing_area(), name, ax, ay, speed, vmax, at)
+fn print_json(name: &str, g: &Grid, contours: &[plot::Contour]) -> CliResult {
+    let (nx, ny) = (g.x.values.len(), g.y.values.len());
+    let rows = |f: &dyn Fn(Cell) -> serde_json::Value| -> Vec<Vec<serde_json::Value>> {
+        (0..ny).map(|j| (0..nx).map(|i| f(g.at(i, j))).collect()).collect()
+    };
+    let grid = if g.speed.is_some() {
+        rows(&|c| serde_json::json!(c.class.to_string()))
     } else {
-        render(BitMapBackend::new(path, size).into_drawing_area(), name, ax, ay, speed, vmax, at)
+        rows(&|c| if c.vb.is_finite() { serde_json::json!(c.vb) } else { serde_json::Value::Null })
+    };
+    let values = g.values();
+    let lines: Vec<serde_json::Value> = contours
+        .iter()
+        .map(|ct| {
+            let segs = plot::contour_segments(&g.x.values, &g.y.values, &values, ct.level);
+            serde_json::json!({"level": ct.level, "segments": segs.iter().map(|s| [[s[0].0, s[0].1], [s[1].0, s[1].1]]).collect::<Vec<_>>()})
+        })
+        .collect();
+    let mut out = serde_json::json!({"vehicle": name, "x": {"name": g.x.name, "values": g.x.values},
+        "y": {"name": g.y.name, "values": g.y.values}, "speed": g.speed, "vmax": g.vmax,
+        "quantity": if g.speed.is_some() { "class" } else { "vb" }, "grid": grid, "contours": lines});
+    if g.speed.is_some() {
+        out["margin"] = serde_json::json!(rows(&|c| serde_json::json!(c.margin)));
+    }
+    println!("{}", serde_json::to_string(&out)?);
+    Ok(())
+}
+
+fn print_table(name: &str, g: &Grid) {
+    println!(
+        "{name} {}; rows {} (top = highest), columns {}",
+        match g.speed {
+            Some(v) => format!("at V = {v} m/s: S stable, O oscillatory, D divergence"),
+            None => format!("V_B in m/s up to {} ('-' none)", g.vmax),
+        },
+        g.y.name,
+        g.x.name
+    );
+    for j in (0..g.y.values.len()).rev() {
+        let row: String = (0..g.x.values.len())
+            .map(|i| {
+                let c = g.at(i, j);
+                if g.speed.is_some() {
+                    format!("{}", c.class)
+                } else if c.vb.is_finite() {
+                    format!("{:6.1} ", c.vb)
+                } else {
+                    "     - ".into()
+                }
+            })
+            .collect();
+        println!("{:>12.4e} | {row}", g.y.values[j]);
     }
 }
 
-fn render<DB: DrawingBackend>(
-    root: DrawingArea<DB, plotters::coord::Shift>,
-    name: &str,
-    ax: &Axis,
-    ay: &Axis,
-    speed: Option<f64>,
-    vmax: f64,
-    at: &dyn Fn(usize, usize) -> (char, f64),
-) -> Result<(), Box<dyn std::error::Error>>
-where
-    DB::ErrorType: 'static,
-{
-    root.fill(&WHITE)?;
-    let half = |v: &[f64]| (v[1] - v[0]) / 2.0;
-    let (dx, dy) = (half(&ax.values), half(&ay.values));
-    let title = match speed {
-        Some(v) => format!("{name} at V = {v} m/s: green S, red O (oscillatory), blue D (divergence)"),
-        None => format!("{name}: bifurcation speed V_B (dark: low, light: high, white: none up to {vmax} m/s)"),
+/// The plot of a map: the margin at a speed (diverging colours, its zero
+/// line, crosses on divergence) or V_B (sequential colours, round levels).
+fn map_of(base: &Description, g: &Grid, contours: Vec<plot::Contour>, nominal: Option<plot::Mark>) -> plot::Map {
+    let quantity = |name: &str| {
+        let p = base.parameters.get(name);
+        let what = p.map(|p| p.description.as_str()).filter(|d| !d.is_empty() && d.chars().count() <= 50);
+        let label = what.map_or_else(|| name.to_string(), |d| format!("{name}: {d}"));
+        plot::Quantity::new(label, p.map(|p| p.unit.clone()).unwrap_or_default())
     };
-    let mut c = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 18))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(80)
-        .build_cartesian_2d(
-            (ax.values[0] - dx)..(ax.values[ax.values.len() - 1] + dx),
-            (ay.values[0] - dy)..(ay.values[ay.values.len() - 1] + dy),
-        )?;
-    c.configure_mesh().x_desc(&ax.name).y_desc(&ay.name).disable_mesh().draw()?;
-    let mut rects = Vec::new();
-    for (j, y) in ay.values.iter().enumerate() {
-        for (i, x) in ax.values.iter().enumerate() {
-            let (cls, vb) = at(i, j);
-            let color = match speed {
-                Some(_) => match cls {
-                    'S' => RGBColor(120, 200, 120),
-                    'O' => RGBColor(220, 90, 80),
-                    _ => RGBColor(90, 120, 220),
-                },
-                None if vb.is_finite() => {
-                    let t = (vb / vmax).clamp(0.0, 1.0);
-                    RGBColor((40.0 + 200.0 * t) as u8, (40.0 + 200.0 * t) as u8, (120.0 + 120.0 * t) as u8)
-                }
-                None => WHITE,
-            };
-            rects.push(Rectangle::new([(x - dx, y - dy), (x + dx, y + dy)], color.filled()));
-        }
+    let (title, value, shading) = match g.speed {
+        Some(v) => (
+            format!("{}: stability margin at V = {v} m/s over {} and {}", base.name, g.x.name, g.y.name),
+            plot::Quantity::new("margin: largest Re λ", "1/s"),
+            plot::Shading::Diverging,
+        ),
+        None => (
+            format!("{}: bifurcation speed V_B over {} and {}", base.name, g.x.name, g.y.name),
+            plot::Quantity::new("V_B", "m/s"),
+            plot::Shading::Sequential,
+        ),
+    };
+    plot::Map {
+        title,
+        x: quantity(&g.x.name),
+        x_values: g.x.values.clone(),
+        y: quantity(&g.y.name),
+        y_values: g.y.values.clone(),
+        value,
+        values: g.values(),
+        shading,
+        missing: format!("no V_B up to {} m/s", g.vmax),
+        contours,
+        marked: if g.speed.is_some() { g.cells.iter().map(|c| c.class == 'D').collect() } else { Vec::new() },
+        marked_label: "divergence: a real root > 0".into(),
+        marks: nominal.into_iter().collect(),
+        note: if g.speed.is_some() { "red: unstable, blue: stable".into() } else { String::new() },
     }
-    c.draw_series(rects)?;
-    root.present()?;
-    Ok(())
+}
+
+/// The vehicle's own parameter values as a point on the map, with what the
+/// map shows there, when they lie inside it.
+fn nominal_mark(base: &Description, g: &Grid) -> Result<Option<plot::Mark>, Box<dyn std::error::Error>> {
+    let params = Params::resolve(base)?;
+    let (Some(x), Some(y)) = (params.get(&g.x.name), params.get(&g.y.name)) else { return Ok(None) };
+    let inside = |v: f64, a: &[f64]| v >= a[0] && v <= a[a.len() - 1];
+    if !(inside(x, &g.x.values) && inside(y, &g.y.values)) {
+        return Ok(None);
+    }
+    let model = LinearModel::new(&Assembly::new(base)?);
+    let text = match g.speed {
+        Some(v) => format!("nominal: margin {:.3} 1/s", classify(&model, v).1),
+        None => match stability::critical_speeds(&model, g.vmax).into_iter().find(|b| b.destabilising) {
+            Some(b) => format!("nominal: V_B = {:.1} m/s", b.speed),
+            None => format!("nominal: no V_B up to {} m/s", g.vmax),
+        },
+    };
+    Ok(Some(plot::Mark::point(x, y, text)))
 }

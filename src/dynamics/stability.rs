@@ -190,9 +190,15 @@ pub fn critical_speeds(model: &LinearModel, vmax: f64) -> Vec<Bifurcation> {
 /// (matched to its nearest predecessor, then the unmatched), not re-sorted.
 /// Returns `(speeds, branches)` where `branches[j][k]` is branch j at speed k.
 pub fn root_locus(model: &LinearModel, speeds: &[f64]) -> Vec<Vec<Complex<f64>>> {
+    root_locus_with(model, speeds, &mut |_| {})
+}
+
+/// [`root_locus`], calling `done(k)` when speed `k` is solved (for progress).
+pub fn root_locus_with(model: &LinearModel, speeds: &[f64], done: &mut dyn FnMut(usize)) -> Vec<Vec<Complex<f64>>> {
     let mut branches: Vec<Vec<Complex<f64>>> = Vec::new();
     for (k, &v) in speeds.iter().enumerate() {
         let ev: Vec<Complex<f64>> = super::eigen::matrix_eigenvalues(&model.state_matrix(v));
+        done(k);
         if k == 0 {
             branches = ev.into_iter().map(|e| vec![e]).collect();
             continue;
