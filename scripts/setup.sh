@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds railfmu in release (the CLI and the FMU library) and makes the
-# Python environment in .venv (fmpy, ecospy, pytest) if it is not there yet.
+# Python environment in .venv (fmpy, ecospy, pytest, numpy, matplotlib,
+# dask with distributed, tqdm) if it is not there yet.
 # Safe to run again: it only does what is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,12 +21,18 @@ fi
 cargo build --release --locked
 
 PY=${PYTHON:-python3}
-have_all='import importlib.util, sys; sys.exit(any(importlib.util.find_spec(m) is None for m in ["fmpy", "ecospy", "pytest", "numpy", "matplotlib"]))'
-if ! .venv/bin/python -c "$have_all" 2>/dev/null; then
-    echo "setup: creating .venv with fmpy 0.3.32, ecospy, pytest, numpy, matplotlib" >&2
+# What the tests and examples import; an existing .venv that lacks any of
+# them (an older checkout's) gets them added, nothing else is touched.
+modules=(fmpy ecospy pytest numpy matplotlib dask distributed tqdm)
+packages=("fmpy==0.3.32" "ecospy==0.7.2" "pytest>=8" numpy matplotlib "dask[distributed]==2026.11.0" "tqdm>=4.66")
+have_all='import importlib.util, sys; sys.exit(any(importlib.util.find_spec(m) is None for m in sys.argv[1:]))'
+if [ ! -x .venv/bin/python ]; then
+    echo "setup: creating .venv" >&2
     "$PY" -m venv .venv
-    .venv/bin/pip install --quiet --disable-pip-version-check \
-        "fmpy==0.3.32" "ecospy==0.7.2" "pytest>=8" numpy matplotlib
+fi
+if ! .venv/bin/python -c "$have_all" "${modules[@]}" 2>/dev/null; then
+    echo "setup: installing into .venv: ${packages[*]}" >&2
+    .venv/bin/pip install --quiet --disable-pip-version-check "${packages[@]}"
 fi
 
 if [ ! -e /usr/lib/x86_64-linux-gnu/libtbb.so.12 ] && ! ldconfig -p 2>/dev/null | grep -q libtbb.so.12; then
