@@ -50,7 +50,8 @@ the cases finish. A progress bar (tqdm) shows on a terminal.
 
 Writes OUTPUT.csv (one row per case), OUTPUT.png (the quantities against
 speed, one colour per radius) and OUTPUT.json (the cases with where each
-ran, the workers and the wall time), and prints a one-line summary. Exits
+ran, the workers, the wall time, the CPU time of the cases and the load
+average before and after), and prints a one-line summary. Exits
 with status 3, after writing them, if a case ended early (fmi2Discard: a
 wheel lifting or a wheelset leaving the contact table).
 """
@@ -299,8 +300,8 @@ def run_case(fmu, case, geometry, step):
     """One case on whatever process runs it: unpacks FmuBytes `fmu` there
     (once per worker), runs it and returns (row, where): the CSV row of the
     case and {"worker", "pid", "fmu" (its SHA-256), "unpacked" (whether this
-    task unpacked it), "seconds"}."""
-    started = time.perf_counter()
+    task unpacked it), "seconds" (wall), "cpu_seconds" (of its process)}."""
+    started, cpu_started = time.perf_counter(), time.process_time()
     folder, unpacked = extracted_fmu(fmu)
     names = outputs_of(geometry["axles"])
     t, out, ended = simulate(folder, case["speed"], case["distance"] / case["speed"], step, names, flags_of(geometry["axles"]))
@@ -309,7 +310,7 @@ def run_case(fmu, case, geometry, step):
                time_s=float(t[-1]), status=ended or "completed")
     row.update(evaluate(t, out, case, geometry, step))
     where = {"worker": worker_name(), "pid": os.getpid(), "fmu": fmu.sha256, "unpacked": unpacked,
-             "seconds": time.perf_counter() - started}
+             "seconds": time.perf_counter() - started, "cpu_seconds": time.process_time() - cpu_started}
     return row, where
 
 
@@ -512,6 +513,7 @@ def main():
 
     fmus, geometry = export_fmus(radii, seeds, a.distance, pathlib.Path(f"{a.output}-fmus"))
     cases = cases_of(speeds, radii, seeds, a.distance)
+    load_before = os.getloadavg()[0]
     started = time.perf_counter()
     if a.scheduler or a.workers > 0:
         from dask.distributed import Client, LocalCluster
@@ -537,6 +539,7 @@ def main():
     ran = [dict(case=r["case"], **w) for r, w in results]
     summary = {"vehicle": VEHICLE, "cases": len(rows), "scheduler": a.scheduler, "workers": workers,
                "workers_used": sorted({w["worker"] for w in ran}), "wall_time_s": wall,
+               "cpu_time_s": sum(w["cpu_seconds"] for w in ran), "load_average": [load_before, os.getloadavg()[0]],
                "load_height_m": geometry["load_height"], "vehicle_length_m": geometry["length"],
                "fmus": {f"R{k[0]:g}-seed{k[1]}": v.sha256 for k, v in fmus.items()}, "ran": ran,
                "rows": json.loads(json.dumps(rows, default=float))}
@@ -547,10 +550,11 @@ def main():
 
     worst = max(rows, key=lambda r: r.get("YQ_max", 0.0))
     ended = [r for r in rows if r["status"] != "completed"]
+    nadal = [r["nadal_margin_min"] for r in rows if np.isfinite(r.get("nadal_margin_min", np.nan))]
+    nadal_text = f"least Nadal margin {min(nadal):.3f} ({len(nadal)} cases in flange contact)" if nadal else "no flange contact"
     print(f"{len(rows)} cases ({len(speeds)} speeds × {len(seeds)} seeds × {len(radii)} radii) on {where_ran} in "
           f"{wall:.1f} s: max |Y/Q| {worst['YQ_max']:.3f} (R = {worst['radius_m']:g} m, V = {worst['speed_m_s']:g} m/s), "
-          f"least Nadal margin {min(r.get('nadal_margin_min', np.inf) for r in rows):.3f}, "
-          f"{len(ended)} ended early; wrote {a.output}.csv, .png and .json")
+          f"{nadal_text}, {len(ended)} ended early; wrote {a.output}.csv, .png and .json")
     if ended:
         sys.exit(3)
 

@@ -125,6 +125,11 @@ def test_cluster_run_equals_one_process_run(cluster, tmp_path):
     # here: R = 1500 m, seed 1, 48 m/s (flange contact, the largest cant deficiency).
     rows = list(csv.DictReader(io.StringIO(cluster_csv.decode())))
     assert [int(r["case"]) for r in rows] == list(range(1, 25))
+    # The summary line's least Nadal margin is over the cases with flange
+    # contact only (an empty cell is a case without).
+    nadal = [float(r["nadal_margin_min"]) for r in rows if r["nadal_margin_min"]]
+    assert nadal
+    assert f"least Nadal margin {min(nadal):.3f} ({len(nadal)} cases in flange contact)" in line, line
     row = next(r for r in rows if r["radius_m"] == "1500" and r["seed"] == "1" and r["speed_m_s"] == "48")
     assert row["status"] == "completed"
     speed, radius, cant, step = 48.0, 1500.0, float(row["cant_rad"]), 0.002
