@@ -36,7 +36,9 @@ for the running safety quantities, on the sliding mean over 2 m of track:
 
 Where the cases run
 -------------------
-``--scheduler tcp://HOST:PORT`` sends them to a running Dask cluster;
+``--scheduler tcp://HOST:PORT`` sends them to a running Dask cluster (an
+address where no scheduler answers within 30 s, or a scheduler without
+workers after 120 s, is refused before anything is exported);
 ``--workers N`` starts a ``LocalCluster`` of N worker processes on this
 machine (one thread each); ``--workers 0`` runs them one after the other in
 this process, without Dask. The FMU reaches the workers as bytes with the
@@ -511,6 +513,19 @@ def main():
     out = pathlib.Path(a.output)
     out.parent.mkdir(parents=True, exist_ok=True)
 
+    client = None
+    if a.scheduler:  # before the exports: a wrong address fails at once
+        from dask.distributed import Client
+        try:
+            client = Client(a.scheduler, timeout=30)
+        except (OSError, TimeoutError, ValueError) as e:
+            sys.exit(f"--scheduler {a.scheduler}: no Dask scheduler answered there within 30 s "
+                     f"(give tcp://HOST:PORT of a running `dask scheduler`): {e}")
+        try:
+            client.wait_for_workers(1, timeout=120)
+        except TimeoutError:
+            client.close()
+            sys.exit(f"--scheduler {a.scheduler}: the scheduler has no workers after 120 s (start `dask worker {a.scheduler}`)")
     fmus, geometry = export_fmus(radii, seeds, a.distance, pathlib.Path(f"{a.output}-fmus"))
     cases = cases_of(speeds, radii, seeds, a.distance)
     load_before = os.getloadavg()[0]
@@ -518,9 +533,7 @@ def main():
     if a.scheduler or a.workers > 0:
         from dask.distributed import Client, LocalCluster
         cluster = None
-        if a.scheduler:
-            client = Client(a.scheduler, timeout=30)
-        else:
+        if not a.scheduler:
             cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, host="127.0.0.1",
                                    dashboard_address=None)
             client = Client(cluster)

@@ -180,7 +180,7 @@ def test_bad_options_are_refused(tmp_path):
     """Each refused option is named with what is allowed, before any export."""
     for args, word in [(["--speeds", "30,0"], "--speeds"), (["--radii", "abc"], "--radii"),
                        (["--workers", "-1"], "--workers"), (["--step", "1"], "--step"),
-                       (["--distance", "50"], "--distance")]:
+                       (["--distance", "50"], "--distance"), (["--scheduler", "nonsense://x"], "--scheduler")]:
         r = subprocess.run([sys.executable, str(EXAMPLE), "--output", str(tmp_path / "x"), *args],
                            capture_output=True, text=True, cwd=ROOT)
         assert r.returncode != 0 and word in r.stderr, (args, r.stderr)
