@@ -220,23 +220,35 @@ pub fn try_critical_speeds(model: &LinearModel, vmax: f64) -> Result<Vec<Bifurca
 /// Returns `(speeds, branches)` where `branches[j][k]` is branch j at speed k.
 /// NaN where an eigenvalue problem fails (see [`try_root_locus`]).
 pub fn root_locus(model: &LinearModel, speeds: &[f64]) -> Vec<Vec<Complex<f64>>> {
+    root_locus_with(model, speeds, &mut |_| {})
+}
+
+/// [`root_locus`], calling `done(k)` when speed `k` is solved (for progress).
+pub fn root_locus_with(model: &LinearModel, speeds: &[f64], done: &mut dyn FnMut(usize)) -> Vec<Vec<Complex<f64>>> {
     let eig = |v: f64| -> Result<_, EigenError> { Ok(matrix_eigenvalues(&model.state_matrix(v))) };
-    track_branches(speeds, eig).expect("the NaN-filling solver never fails")
+    track_branches(speeds, eig, done).expect("the NaN-filling solver never fails")
 }
 
 /// [`root_locus`], or the first speed whose eigenvalue problem fails.
 pub fn try_root_locus(model: &LinearModel, speeds: &[f64]) -> Result<Vec<Vec<Complex<f64>>>, EigenError> {
-    track_branches(speeds, |v| try_matrix_eigenvalues(&model.state_matrix(v)).map_err(|e| e.at_speed(v)))
+    try_root_locus_with(model, speeds, &mut |_| {})
+}
+
+/// [`try_root_locus`], calling `done(k)` when speed `k` is solved (for progress).
+pub fn try_root_locus_with(model: &LinearModel, speeds: &[f64], done: &mut dyn FnMut(usize)) -> Result<Vec<Vec<Complex<f64>>>, EigenError> {
+    track_branches(speeds, |v| try_matrix_eigenvalues(&model.state_matrix(v)).map_err(|e| e.at_speed(v)), done)
 }
 
 /// Follows the eigenvalues `eig(v)` over `speeds` by continuity.
 fn track_branches(
     speeds: &[f64],
     eig: impl Fn(f64) -> Result<Vec<Complex<f64>>, EigenError>,
+    done: &mut dyn FnMut(usize),
 ) -> Result<Vec<Vec<Complex<f64>>>, EigenError> {
     let mut branches: Vec<Vec<Complex<f64>>> = Vec::new();
     for (k, &v) in speeds.iter().enumerate() {
         let ev: Vec<Complex<f64>> = eig(v)?;
+        done(k);
         if k == 0 {
             branches = ev.into_iter().map(|e| vec![e]).collect();
             continue;
