@@ -162,27 +162,28 @@ fn round_trip_with_profile_files() {
     std::fs::create_dir_all(&src).unwrap();
     std::fs::write(src.join("profiled.toml"), &text).unwrap();
     round_trip(dir, "profiled", &["src/profiled.toml"]);
-    // The profiles were written next to the vehicle file, byte for byte.
+    // The FMU holds the contact table computed at export and, as its record,
+    // the profiles byte for byte; the vehicle written back names the table,
+    // written next to it byte for byte.
     let back = dir.join("profiled-back");
-    assert_eq!(std::fs::read(back.join("wheel-MBench_S1002_v3.prw")).unwrap(), std::fs::read(&wheel).unwrap());
-    assert_eq!(std::fs::read(back.join("rail-MBench_UIC60_v3.prr")).unwrap(), std::fs::read(&rail).unwrap());
     let fmu = dir.join("profiled.fmu");
     assert_eq!(entry(&fmu, "resources/profiles/wheel-MBench_S1002_v3.prw"), std::fs::read(&wheel).unwrap());
+    assert_eq!(entry(&fmu, "resources/profiles/rail-MBench_UIC60_v3.prr"), std::fs::read(&rail).unwrap());
+    assert_eq!(std::fs::read(back.join("table-1.csv")).unwrap(), entry(&fmu, "resources/contact/table-1.csv"));
+    let written = std::fs::read_to_string(back.join("vehicle.toml")).unwrap();
+    assert!(written.contains("table = \"table-1.csv\"") && !written.contains("wheel = "), "{written}");
 
-    // A profile taken out of the FMU fails the profiles check.
-    let files: Vec<_> = entries(&fmu).into_iter().filter(|(n, _)| !n.ends_with(".prr")).collect();
-    let broken = dir.join("no-rail.fmu");
+    // The table taken out of the FMU fails the tables check.
+    let files: Vec<_> = entries(&fmu).into_iter().filter(|(n, _)| !n.ends_with("table-1.csv")).collect();
+    let broken = dir.join("no-table.fmu");
     write_zip(&broken, &files);
     let out = railfmu_in(dir, &["inspect", broken.to_str().unwrap()]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(1), "{text}");
-    assert!(
-        text.contains("FAIL profiles: contact.rail names resources/profiles/rail-MBench_UIC60_v3.prr, which is not in the FMU"),
-        "{text}"
-    );
-    // … and --vehicle refuses to write a vehicle without its profile.
+    assert!(text.contains("FAIL tables: contact.table names resources/contact/table-1.csv, which is not in the FMU"), "{text}");
+    // … and --vehicle refuses to write a vehicle without its table.
     let out = railfmu_in(dir, &["inspect", broken.to_str().unwrap(), "--vehicle", "x.toml"]);
-    assert!(String::from_utf8_lossy(&out.stderr).contains("contact.rail"), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("contact.table"), "{}", String::from_utf8_lossy(&out.stderr));
 }
 
 /// Runs inspect on `fmu`, expects exit status 1 and a FAIL line starting

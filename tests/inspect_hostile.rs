@@ -730,9 +730,9 @@ fn profiled_fmu(dir: &Path) -> (std::path::PathBuf, Files) {
     (fmu, files)
 }
 
-/// The embedded vehicle file names its wheel profile `../../evil.prw` (the
+/// The embedded vehicle file names its contact table `../../evil.csv` (the
 /// file sits beside the FMU, where a careless reader would find it): the
-/// profiles check fails naming the field, nothing builds from outside, and
+/// tables check fails naming the field, nothing builds from outside, and
 /// `inspect --vehicle` refuses to write anything. A write-back onto a FIFO
 /// is refused like an export onto one, before any profile is written.
 #[test]
@@ -742,19 +742,19 @@ fn inspect_vehicle_reads_and_writes_only_inside() {
     let dir = &s.0;
     let (good_fmu, good) = profiled_fmu(dir);
     let toml = String::from_utf8(good.iter().find(|(n, _)| n == "resources/vehicle.toml").unwrap().1.clone()).unwrap();
-    let line = "wheel = \"profiles/wheel-MBench_S1002_coars.prw\"";
-    assert!(toml.contains(line), "the exported vehicle names its wheel profile so");
-    let evil = toml.replace(line, "wheel = \"../../evil.prw\"");
+    let line = "table = \"contact/table-1.csv\"";
+    assert!(toml.contains(line), "the exported vehicle names its contact table so: {toml}");
+    let evil = toml.replace(line, "table = \"../../evil.csv\"");
     let fmu = dir.join("sub/evil.fmu");
     std::fs::create_dir_all(fmu.parent().unwrap()).unwrap();
     write_zip(&fmu, &with_entry(&good, "resources/vehicle.toml", evil.into_bytes()));
-    std::fs::copy(std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/profiles/MBench_S1002_coars.prw"), dir.join("evil.prw"))
+    std::fs::copy(std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/profiles/MBench_S1002_coars.prw"), dir.join("evil.csv"))
         .unwrap();
     let out = inspect_gives(
         dir,
         &fmu,
         1,
-        "profiles: contact.wheel = \"../../evil.prw\" is not a relative path inside resources/: holds a '..' part",
+        "tables: contact.table = \"../../evil.csv\" is not a relative path inside resources/: holds a '..' part",
     );
     assert!(!out.contains("builds:"), "nothing is built from a file outside the FMU: {out}");
     let back = dir.join("back");
@@ -762,7 +762,7 @@ fn inspect_vehicle_reads_and_writes_only_inside() {
     let r = std::process::Command::new(cli()).arg("inspect").arg(&fmu).arg("--vehicle").arg(back.join("v.toml")).output().unwrap();
     let stderr = String::from_utf8_lossy(&r.stderr);
     assert!(
-        !r.status.success() && stderr.contains("contact.wheel = \"../../evil.prw\" is not a relative path inside resources/"),
+        !r.status.success() && stderr.contains("contact.table = \"../../evil.csv\" is not a relative path inside resources/"),
         "{stderr}"
     );
     assert_eq!(std::fs::read_dir(&back).unwrap().count(), 0, "nothing written back");

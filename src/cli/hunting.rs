@@ -5,6 +5,7 @@
 use super::CliResult;
 use super::common::{VehicleArgs, check_speed};
 use super::plot::{self, Chart, Series};
+use super::progress::Progress as Bar;
 use railfmu::dynamics::hunting::{self, Branch, Cycle, Diagram, Options, Outcome, PatternKind, Progress};
 use railfmu::dynamics::nonlinear::{NonlinearModel, linearise};
 use railfmu::dynamics::stability::{self, BifurcationKind};
@@ -144,13 +145,25 @@ pub fn run(args: &Args) -> CliResult {
         opts.v_low
     );
     let started = std::time::Instant::now();
+    // The bar's total: every start at every grid speed (an upper bound for the
+    // continuation; the bisections are added as they come).
+    let levels = ((opts.v_high - opts.v_low) / opts.step + 1e-9).floor() as usize + 1;
+    let bar = Bar::new("hunting", starts * levels, "runs", args.json);
+    let runs = std::sync::atomic::AtomicUsize::new(0);
     let report = |p: Progress| {
         let Progress::Run { branch, start, cycle: c, refine } = p;
         let el = started.elapsed().as_secs_f64();
         let what = if refine { "bisection" } else { "" };
-        eprintln!("[{el:6.1} s] start {:>2} ({:<10}) {what:>9} {:7.2} m/s: {}", branch + 1, start.name(), c.speed, describe(c));
+        bar.println(format!("[{el:6.1} s] start {:>2} ({:<10}) {what:>9} {:7.2} m/s: {}", branch + 1, start.name(), c.speed, describe(c)));
+        let done = runs.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        if done > starts * levels {
+            bar.set_total(done + 1);
+        }
+        bar.set(done);
+        bar.message(format!("V = {:.2} m/s", c.speed));
     };
     let diagram = hunting::search(&asm, &model, &opts, &report)?;
+    bar.finish();
     let ramp = match (args.ramp, diagram.critical_branch, diagram.nonlinear_critical_speed) {
         (Some(rate), Some(b), Some(vnc)) => Some(ramp_check(&model, &diagram, b, vnc, rate, &opts)?),
         _ => None,

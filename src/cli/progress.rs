@@ -66,7 +66,6 @@ impl Progress {
     }
 
     /// Changes the total (when a command learns how much is left).
-    #[allow(dead_code)] // for commands whose amount of work grows as they go (continuations)
     pub fn set_total(&self, total: usize) {
         self.bar.set_length(total as u64);
     }
@@ -76,7 +75,6 @@ impl Progress {
         self.bar.set_message(text.into());
     }
 
-    #[allow(dead_code)] // for commands that log their steps (hunting)
     /// Prints `line` on standard error above the bar (plainly when there is
     /// no bar, so that a command's log reads the same in a pipe).
     pub fn println(&self, line: impl AsRef<str>) {

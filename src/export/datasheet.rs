@@ -742,20 +742,30 @@ fn assumptions(desc: &Description, asm: &Assembly) -> Vec<String> {
             );
         }
         Some(c) => {
-            let geometry = match (&c.wheel, &c.rail) {
-                (Some(w), Some(r)) => format!(
-                    "contact functions from the wheel profile {w} and the rail profile {r} (resources/; one table over ±12 mm of \
-                     wheelset displacement, gauge {} m, back-to-back {} m, rail inclination {}). Two-point contact: each wheel has \
-                     a tread and a flange-side contact point, and its load is shared between them by their Hertzian compliance \
-                     (one vertical approach for both, each point loaded where the approach exceeds its gap), so the load moves onto \
-                     the flange over a band of displacement instead of jumping; each point has its own radius, contact angle, \
-                     creepages and creep forces, the wheel's forces are their sums. A wheel is in flange contact when a loaded \
-                     point's contact angle exceeds 45°",
-                    c.gauge,
-                    c.back_to_back,
-                    c.inclination
-                        .map(|i| format!("{i} rad"))
-                        .unwrap_or_else(|| { "automatic: an inclined rail file as it is, an upright one at 1:40".into() })
+            let placement = format!(
+                "over ±{} mm of wheelset displacement in steps of {} mm, gauge {} m, back-to-back {} m, rail inclination {}",
+                num(c.table_ymax * 1e3),
+                num(c.table_step * 1e3),
+                c.gauge,
+                c.back_to_back,
+                c.inclination
+                    .map(|i| format!("{i} rad"))
+                    .unwrap_or_else(|| "automatic: an inclined rail file as it is, an upright one at 1:40".into())
+            );
+            let two_point = "Two-point contact: each wheel has a tread and a flange-side contact point, and its load is shared \
+                 between them by their Hertzian compliance (one vertical approach for both, each point loaded where the approach \
+                 exceeds its gap), so the load moves onto the flange over a band of displacement instead of jumping; each point \
+                 has its own radius, contact angle, creepages and creep forces, the wheel's forces are their sums. A wheel is in \
+                 flange contact when a loaded point's contact angle exceeds 45°";
+            let geometry = match (&c.table, &c.wheel, &c.rail) {
+                (Some(t), _, _) => format!(
+                    "contact functions from the contact table {} (resources/; computed at export from the wheel and rail \
+                     profiles kept in resources/profiles/, {placement}, each wheelset's central rolling radius its r0). {two_point}",
+                    t.list().join(", ")
+                ),
+                (None, Some(w), Some(r)) => format!(
+                    "contact functions from the wheel profile {w} and the rail profile {r} (resources/; a table per distinct \
+                     wheel radius {placement}). {two_point}"
                 ),
                 _ => format!(
                     "the wheelsets' linearised (coned) geometry r = r0 ± λ·y, δ = δ0 ± ε·y/l with small-angle trigonometry, \
@@ -767,7 +777,8 @@ fn assumptions(desc: &Description, asm: &Assembly) -> Vec<String> {
                 "Nonlinear model (THEORY §6; Wickens §2.3, §3.5, §7.5–7.6) for large lateral motion, flange contact and creep \
                  saturation: {geometry}."
             ));
-            let patch = if c.wheel.is_some() {
+            let tabled = c.wheel.is_some() || c.table.is_some();
+            let patch = if tabled {
                 "contact patches from Hertz at each point's normal force"
             } else {
                 "a fixed contact patch whose Kalker coefficients give the wheelsets' f11, f22, f23, f33"
@@ -790,11 +801,7 @@ fn assumptions(desc: &Description, asm: &Assembly) -> Vec<String> {
                     num(h)
                 ),
             };
-            let normal = if c.wheel.is_some() {
-                "N = Q/cos δ at a single point, shared by compliance in two-point contact"
-            } else {
-                "N = Q/cos δ"
-            };
+            let normal = if tabled { "N = Q/cos δ at a single point, shared by compliance in two-point contact" } else { "N = Q/cos δ" };
             a.push(format!(
                 "Normal forces: {loads}; {normal} (rigid contact, the vertical components of the creep forces neglected). \
                  Suspension, inertia and body equations are those of the linear model, so body angles are small (sin ψ ≈ ψ)."
@@ -848,7 +855,7 @@ fn not_modelled(desc: &Description) -> Vec<String> {
                 num(h)
             ),
         }];
-        if c.wheel.is_some() {
+        if c.wheel.is_some() || c.table.is_some() {
             v.push(
                 "the elasticity of the contact beyond sharing the load (the rigid contact table gives roll, height and the gaps)".into(),
             );

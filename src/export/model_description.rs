@@ -162,7 +162,7 @@ pub fn model_description(desc: &Description, vars: &[Variable], guid: &str) -> S
     // The cant enters the accelerations where a roll freedom couples to the
     // lateral one through the inertia (declared for every ay: a superset).
     let cant = input(Role::TrackCant);
-    let profiles = desc.contact.as_ref().is_some_and(|c| c.wheel.is_some());
+    let profiles = desc.contact.as_ref().is_some_and(|c| c.wheel.is_some() || c.table.is_some());
     let load_transfer = desc.contact.as_ref().is_some_and(|c| c.load_height.is_some());
     // With the linear creep law the forces do not depend on μ (only the
     // utilisation and Nadal's limit do).
