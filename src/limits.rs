@@ -30,9 +30,9 @@ pub const MAX_TRACK_FILE_BYTES: u64 = 1 << 20;
 /// Largest wheel or rail profile file, bytes: 4 MiB (the measured profiles
 /// in `data/profiles` are below 25 kB).
 pub const MAX_PROFILE_FILE_BYTES: u64 = 4 << 20;
-/// Largest measured alignment file, bytes: 64 MiB (2 million samples of
-/// about 30 characters).
-pub const MAX_ALIGNMENT_FILE_BYTES: u64 = 64 << 20;
+/// Largest measured alignment file, bytes: 16 MiB (500 000 samples of
+/// about 30 characters; the size `railfmu inspect` reads of any file in an FMU).
+pub const MAX_ALIGNMENT_FILE_BYTES: u64 = 16 << 20;
 
 // ---------------------------------------------------------------------------
 // Counts and depths
@@ -67,7 +67,7 @@ pub const MIN_PROFILE_SPAN: f64 = 5e-3;
 /// corners of drawn profiles by 90°).
 pub const MAX_PROFILE_TURN_DEG: f64 = 120.0;
 /// Most samples in one measured alignment file.
-pub const MAX_ALIGNMENT_SAMPLES: usize = 2_000_000;
+pub const MAX_ALIGNMENT_SAMPLES: usize = 500_000;
 /// Most sections in one track layout.
 pub const MAX_TRACK_SECTIONS: usize = 10_000;
 

@@ -493,13 +493,16 @@ fn size_limits_name_the_limit_and_the_value() {
     let endless = valid().as_bytes().to_vec().into_iter().take(34).chain(spaces.into_bytes().into_iter().cycle());
     let reader = IterRead(Box::new(endless));
     let m = table_file::read(reader.take(table_file::MAX_FILE_BYTES + 1_000_000)).unwrap_err().to_string();
-    assert_names(&m, &["MAX_FILE_BYTES = 67108864", "bytes or more"]);
+    assert_names(&m, &[&format!("MAX_FILE_BYTES = {}", table_file::MAX_FILE_BYTES), "bytes or more"]);
     // A file larger than allowed is refused by its size before reading.
     let path = scratch("large").join("big.csv");
     let f = std::fs::File::create(&path).unwrap();
     f.set_len(table_file::MAX_FILE_BYTES + 1).unwrap();
     let m = table_file::read_path(&path).unwrap_err().to_string();
-    assert_names(&m, &[path.to_str().unwrap(), "67108865 bytes", "MAX_FILE_BYTES = 67108864"]);
+    assert_names(
+        &m,
+        &[path.to_str().unwrap(), &format!("{} bytes", table_file::MAX_FILE_BYTES + 1), &format!("MAX_FILE_BYTES = {}", table_file::MAX_FILE_BYTES)],
+    );
 }
 
 /// A reader over a byte iterator (an endless stream).

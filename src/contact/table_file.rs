@@ -144,7 +144,7 @@ pub const FORMAT_MARKER: &str = "railfmu contact table";
 /// The format version this module writes and reads.
 pub const FORMAT_VERSION: u32 = 1;
 /// Largest file the reader accepts, bytes.
-pub const MAX_FILE_BYTES: u64 = 64 << 20;
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
 /// Longest line the reader accepts, bytes.
 pub const MAX_LINE_BYTES: usize = 64 << 10;
 /// Most columns in the header.
