@@ -77,6 +77,52 @@ impl VehicleArgs {
         Ok(d)
     }
 
+    /// The options of the nonlinear model given on the command line
+    /// (`--nonlinear`, `--wheel`, `--rail`, `--creep-law`, `--load-height`).
+    pub fn nonlinear_options(&self) -> Vec<&'static str> {
+        let given = [
+            (self.nonlinear, "--nonlinear"),
+            (self.wheel.is_some(), "--wheel"),
+            (self.rail.is_some(), "--rail"),
+            (self.creep_law.is_some(), "--creep-law"),
+            (self.load_height.is_some(), "--load-height"),
+        ];
+        given.iter().filter(|(on, _)| *on).map(|(_, name)| *name).collect()
+    }
+
+    /// Refuses the options of the nonlinear model for a command that
+    /// analyses the linear model only (rather than accept and ignore them).
+    /// `instead` says where the nonlinear model is analysed.
+    pub fn refuse_nonlinear(&self, command: &str, instead: &str) -> Result<(), String> {
+        let given = self.nonlinear_options();
+        if given.is_empty() {
+            return Ok(());
+        }
+        Err(format!(
+            "{}: `railfmu {command}` analyses the linear model only and does not honour {}, options of the nonlinear model; {instead}",
+            given.join(", "),
+            if given.len() == 1 { "this option" } else { "these options" }
+        ))
+    }
+
+    /// The vehicle arguments given, by name: a vehicle other than the
+    /// default, `--set`, `--reverse` and the options of the nonlinear model
+    /// (empty when none was given).
+    pub fn any_given(&self) -> Vec<String> {
+        let mut given = Vec::new();
+        if self.vehicle != vehicle::builtin::DEFAULT {
+            given.push(format!("VEHICLE {}", self.vehicle));
+        }
+        if !self.set.is_empty() {
+            given.push("--set".to_string());
+        }
+        if self.reverse {
+            given.push("--reverse".to_string());
+        }
+        given.extend(self.nonlinear_options().into_iter().map(String::from));
+        given
+    }
+
     /// The folder relative paths in the vehicle file start from.
     pub fn base_dir(&self) -> std::path::PathBuf {
         let p = std::path::Path::new(&self.vehicle);

@@ -42,9 +42,10 @@ pub struct Args {
     /// Poisson's ratio (0 … 0.5).
     #[arg(long, default_value_t = 0.28)]
     pub poisson: f64,
-    /// FASTSIM grid: elements per strip and strips, e.g. 50x50.
-    #[arg(long, default_value = "50x50")]
-    pub grid: String,
+    /// FASTSIM grid (--law fastsim only): elements per strip and strips,
+    /// e.g. 50x50 [default: 50x50].
+    #[arg(long, value_name = "NXxNY")]
+    pub grid: Option<String>,
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
@@ -53,8 +54,10 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: &Args) -> CliResult {
     let mut law: CreepLaw = args.law.parse().map_err(|e| format!("--law: {e}"))?;
-    if let CreepLaw::Fastsim(g) = &mut law {
-        *g = parse_grid(&args.grid)?;
+    match (&mut law, &args.grid) {
+        (CreepLaw::Fastsim(g), grid) => *g = parse_grid(grid.as_deref().unwrap_or("50x50"))?,
+        (_, Some(grid)) => return Err(format!("--grid {grid}: only used with --law fastsim (now --law {})", args.law).into()),
+        (_, None) => {}
     }
     let pos = |name: &str, v: f64| -> Result<(), String> {
         if v.is_finite() && v > 0.0 { Ok(()) } else { Err(format!("{name} {v}: must be a positive number")) }

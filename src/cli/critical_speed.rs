@@ -19,6 +19,10 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(args: &Args) -> CliResult {
+    args.vehicle.refuse_nonlinear(
+        "critical-speed",
+        "`railfmu hunting` finds the nonlinear critical speed and V_B of the nonlinear model linearised at its central equilibrium",
+    )?;
     let (desc, _, model) = args.vehicle.model()?;
     let vmax = check_speed("--vmax", args.vmax)?;
     // A failed eigenvalue problem is an error, never "no bifurcation".

@@ -23,6 +23,13 @@ pub struct Args {
 /// Runs the command. An eigenvalue problem that fails (extreme numbers) is
 /// an error: no NaN is printed as a result.
 pub fn run(args: &Args) -> CliResult {
+    args.vehicle.refuse_nonlinear(
+        "eigen",
+        "`railfmu hunting` reports V_B of the nonlinear model linearised at its central equilibrium, `railfmu simulate` runs it",
+    )?;
+    if args.wheels_fixed && args.speed.is_some() {
+        return Err("--speed with --wheels-fixed: the body modes with the wheelsets held fixed do not depend on the speed; leave out one of the two".into());
+    }
     let (desc, _asm, model) = args.vehicle.model()?;
     let speed = check_speed("--speed", args.speed.unwrap_or(desc.speed))?;
     let modes: Vec<serde_json::Value> = if args.wheels_fixed {
@@ -54,7 +61,11 @@ pub fn run(args: &Args) -> CliResult {
         println!("{}", serde_json::to_string_pretty(&out)?);
         return Ok(());
     }
-    println!("{} at V = {speed} m/s{}", desc.name, if args.wheels_fixed { " (wheels fixed)" } else { "" });
+    if args.wheels_fixed {
+        println!("{} with the wheelsets held fixed (independent of the speed)", desc.name);
+    } else {
+        println!("{} at V = {speed} m/s", desc.name);
+    }
     println!("{:>13} {:>12} {:>9} {:>8}  label", "re (1/s)", "im (rad/s)", "f (Hz)", "zeta");
     for m in &modes {
         let g = |k: &str| m[k].as_f64().unwrap_or(f64::NAN);

@@ -67,9 +67,9 @@ pub struct Args {
     /// Grid step of the contact-function table, m.
     #[arg(long, default_value_t = 5e-5)]
     pub step: f64,
-    /// Step of the rows printed in the text table, m (JSON has every row).
-    #[arg(long, default_value_t = 5e-4)]
-    pub print_step: f64,
+    /// Step of the rows printed in the text table, m [default: 0.0005] (not with --json, which has every row).
+    #[arg(long, value_name = "PRINT_STEP")]
+    pub print_step: Option<f64>,
     /// Smoothing parameter λ of the profile splines, m³ (0 interpolates).
     #[arg(long, default_value_t = 0.0)]
     pub smooth: f64,
@@ -107,7 +107,14 @@ pub fn run(args: &Args) -> CliResult {
     check_positive("--radius", args.radius)?;
     check_positive("--ymax", args.ymax)?;
     check_positive("--step", args.step)?;
-    check_positive("--print-step", args.print_step)?;
+    let print_step = args.print_step.unwrap_or(5e-4);
+    check_positive("--print-step", print_step)?;
+    if args.json && args.print_step.is_some() {
+        return Err("--print-step: only used for the text table; --json has every row of the --step grid".into());
+    }
+    if !(args.gauge_depth.is_finite() && args.gauge_depth >= 0.0) {
+        return Err(format!("--gauge-depth {}: must be a depth ≥ 0 m below the rail top", args.gauge_depth).into());
+    }
     if !(args.flange_angle > 0.0 && args.flange_angle < std::f64::consts::FRAC_PI_2) {
         return Err(format!("--flange-angle {}: allowed 0 < angle < π/2 rad", args.flange_angle).into());
     }
@@ -157,7 +164,7 @@ pub fn run(args: &Args) -> CliResult {
         });
         println!("{}", serde_json::to_string_pretty(&out)?);
     } else {
-        print_text(args, &setup, &incl, &report, &table);
+        print_text(args, print_step, &setup, &incl, &report, &table);
     }
     Ok(())
 }
@@ -246,7 +253,7 @@ fn ratio(s: f64) -> String {
     if s.abs() < 1e-6 { "none".into() } else { format!("1:{:.1}", 1.0 / s) }
 }
 
-fn print_text(args: &Args, setup: &ContactSetup, incl: &Inclination, r: &GeometryReport, table: &ContactTable) {
+fn print_text(args: &Args, print_step: f64, setup: &ContactSetup, incl: &Inclination, r: &GeometryReport, table: &ContactTable) {
     println!("wheel: {}", args.wheel.display());
     println!("rail:  {}", args.rail.display());
     println!(
@@ -273,7 +280,7 @@ fn print_text(args: &Args, setup: &ContactSetup, incl: &Inclination, r: &Geometr
         "{:>7} {:>9} {:>9} {:>8} {:>7} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8}",
         "mm", "mm", "mm", "mm", "deg", "deg", "mrad", "mm", "mm", "mm", "mm", "mm"
     );
-    let every = ((args.print_step / table.step).round() as usize).max(1);
+    let every = ((print_step / table.step).round() as usize).max(1);
     let half = (table.rows.len() - 1) / 2;
     for (i, row) in table.rows.iter().enumerate() {
         if (i as i64 - half as i64).rem_euclid(every as i64) != 0 {

@@ -13,22 +13,36 @@ pub struct Args {
     /// Write the files of all built-in vehicles into --dir (as kept in modelDescription/).
     #[arg(long)]
     pub all: bool,
-    /// Folder for --all.
-    #[arg(long, default_value = "modelDescription")]
-    pub dir: PathBuf,
+    /// Folder for --all [default: modelDescription].
+    #[arg(long, value_name = "DIR")]
+    pub dir: Option<PathBuf>,
 }
 
 /// Runs the command.
 pub fn run(args: &Args) -> CliResult {
     if args.all {
-        std::fs::create_dir_all(&args.dir).map_err(|e| format!("cannot create {}: {e}", args.dir.display()))?;
+        // --all writes the built-ins as they are: a vehicle or a setting
+        // given with it would be ignored.
+        let given = args.vehicle.any_given();
+        if !given.is_empty() {
+            return Err(format!(
+                "{}: not allowed with --all, which writes every built-in vehicle as it is; leave out --all to print the description of one vehicle with its settings",
+                given.join(", ")
+            )
+            .into());
+        }
+        let dir = args.dir.clone().unwrap_or_else(|| PathBuf::from("modelDescription"));
+        std::fs::create_dir_all(&dir).map_err(|e| format!("--dir: cannot create {}: {e}", dir.display()))?;
         for name in vehicle::builtin::names() {
-            let path = args.dir.join(format!("{name}.xml"));
+            let path = dir.join(format!("{name}.xml"));
             std::fs::write(&path, export::model_description_of(&vehicle::load(name)?)?)
                 .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
             println!("wrote {}", path.display());
         }
         return Ok(());
+    }
+    if let Some(dir) = &args.dir {
+        return Err(format!("--dir {}: only used with --all (without it the description is printed)", dir.display()).into());
     }
     let desc = args.vehicle.load()?;
     print!("{}", export::model_description_of(&desc)?);

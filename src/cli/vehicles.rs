@@ -9,7 +9,7 @@ pub struct Args {
     /// Print the TOML description of this vehicle instead of the list.
     #[arg(long, value_name = "NAME")]
     pub show: Option<String>,
-    /// Print JSON.
+    /// Print JSON (with --show: the name and the TOML text).
     #[arg(long)]
     pub json: bool,
 }
@@ -19,7 +19,11 @@ pub fn run(args: &Args) -> CliResult {
     if let Some(name) = &args.show {
         let text = vehicle::builtin::get(name)
             .ok_or_else(|| format!("no built-in vehicle '{name}'; the built-in vehicles are: {}", vehicle::builtin::names().join(", ")))?;
-        print!("{text}");
+        if args.json {
+            println!("{}", serde_json::to_string_pretty(&serde_json::json!({"name": name, "toml": text}))?);
+        } else {
+            print!("{text}");
+        }
         return Ok(());
     }
     let mut rows = Vec::new();
