@@ -137,7 +137,9 @@ fn options_of(command: &str) -> Vec<String> {
     names
 }
 
-/// One option's case: the reference invocation and the variant with the option.
+/// One option's case: the reference invocation and the variant with the
+/// option (an option may have several cases: alone, and with another
+/// option that could make it meaningless).
 struct Case {
     option: &'static str,
     reference: Vec<String>,
@@ -208,11 +210,14 @@ fn vehicle_cases(base: &[String]) -> Vec<Case> {
 /// must have exactly one case.
 fn check(command: &str, cases: Vec<Case>) {
     let options = options_of(command);
+    // Each option at least one case (more for options that matter only
+    // with another), and no case for an option the command does not have.
     let mut named: Vec<&str> = cases.iter().map(|c| c.option).collect();
     named.sort();
+    named.dedup();
     let mut listed: Vec<&str> = options.iter().map(String::as_str).collect();
     listed.sort();
-    assert_eq!(named, listed, "{command}: the cases (left) must be those of the options in `railfmu {command} --help` (right)");
+    assert_eq!(named, listed, "{command}: the options of the cases (left) must be those in `railfmu {command} --help` (right)");
     let mut references: Vec<(Vec<String>, Outcome)> = Vec::new();
     let mut failures = Vec::new();
     for case in &cases {
@@ -290,14 +295,24 @@ const COVERED: [&str; 13] = [
 #[test]
 fn vehicles() {
     let b = s(&["vehicles"]);
-    check("vehicles", vec![add("--show", &b, &["--show", VEHICLE]), add("--json", &b, &["--json"])]);
+    let show = plus(&b, &["--show", VEHICLE]);
+    check("vehicles", vec![add("--show", &b, &["--show", VEHICLE]), add("--json", &b, &["--json"]), add("--json", &show, &["--json"])]);
 }
 
 #[test]
 fn eigen() {
     let b = s(&["eigen", VEHICLE]);
     let mut cases = vehicle_cases(&b);
-    cases.extend([add("--speed", &b, &["--speed", "50"]), add("--wheels-fixed", &b, &["--wheels-fixed"]), add("--json", &b, &["--json"])]);
+    let fixed = plus(&b, &["--wheels-fixed"]);
+    cases.extend([
+        add("--speed", &b, &["--speed", "50"]),
+        add("--wheels-fixed", &b, &["--wheels-fixed"]),
+        add("--json", &b, &["--json"]),
+        // With the wheelsets held fixed the body modes depend on neither.
+        add("--speed", &fixed, &["--speed", "50"]),
+        add("--reverse", &fixed, &["--reverse"]),
+        add("--speed", &plus(&fixed, &["--json"]), &["--speed", "50"]),
+    ]);
     check("eigen", cases);
 }
 
@@ -396,7 +411,14 @@ fn simulate() {
 fn model_description() {
     let b = s(&["model-description"]);
     let mut cases = vehicle_cases(&s(&["model-description", VEHICLE]));
-    cases.extend([add("--all", &b, &["--all"]), add("--dir", &b, &["--dir", "descriptions"])]);
+    let all = plus(&b, &["--all"]);
+    cases.extend([
+        add("--all", &b, &["--all"]),
+        add("--dir", &b, &["--dir", "descriptions"]),
+        add("--dir", &all, &["--dir", "descriptions"]),
+    ]);
+    // --all writes the built-ins as they are: a vehicle setting given with it is refused.
+    cases.extend(vehicle_cases(&all).into_iter().filter(|c| c.option != "--wheel" && c.option != "--rail"));
     check("model-description", cases);
 }
 
@@ -462,6 +484,8 @@ fn geometry() {
             add("--ymax", &b, &["--ymax", "0.008"]),
             add("--step", &b, &["--step", "1e-4"]),
             add("--print-step", &b, &["--print-step", "1e-3"]),
+            // JSON has every row: the printed step is refused there.
+            add("--print-step", &plus(&b, &["--json"]), &["--print-step", "1e-3"]),
             add("--smooth", &b, &["--smooth", "1e-8"]),
             add("--flange-angle", &b, &["--flange-angle", "1.0"]),
             add("--json", &b, &["--json"]),
@@ -488,6 +512,8 @@ fn creep() {
             add("--shear-modulus", &b, &["--shear-modulus", "70e9"]),
             add("--poisson", &b, &["--poisson", "0.3"]),
             add("--grid", &b, &["--grid", "20x20"]),
+            // Only FASTSIM has a grid.
+            add("--grid", &with(&b, "--law", "polach"), &["--grid", "20x20"]),
             add("--json", &b, &["--json"]),
         ],
     );

@@ -27,8 +27,13 @@ pub fn run(args: &Args) -> CliResult {
         "eigen",
         "`railfmu hunting` reports V_B of the nonlinear model linearised at its central equilibrium, `railfmu simulate` runs it",
     )?;
+    // With the wheelsets held fixed there are no creep forces: the body
+    // modes depend neither on the speed nor on the direction of running.
     if args.wheels_fixed && args.speed.is_some() {
         return Err("--speed with --wheels-fixed: the body modes with the wheelsets held fixed do not depend on the speed; leave out one of the two".into());
+    }
+    if args.wheels_fixed && args.vehicle.reverse {
+        return Err("--reverse with --wheels-fixed: the body modes with the wheelsets held fixed do not depend on the direction of running; leave out one of the two".into());
     }
     let (desc, _asm, model) = args.vehicle.model()?;
     let speed = check_speed("--speed", args.speed.unwrap_or(desc.speed))?;
@@ -57,6 +62,8 @@ pub fn run(args: &Args) -> CliResult {
             .collect()
     };
     if args.json {
+        // No speed with the wheelsets fixed: the modes do not depend on it.
+        let speed = if args.wheels_fixed { serde_json::Value::Null } else { speed.into() };
         let out = serde_json::json!({"vehicle": desc.name, "speed": speed, "wheels_fixed": args.wheels_fixed, "modes": modes});
         println!("{}", serde_json::to_string_pretty(&out)?);
         return Ok(());
