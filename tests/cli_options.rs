@@ -12,8 +12,10 @@
 //! Every reference run is repeated once and must give the same output,
 //! else "the output changed" would prove nothing.
 //!
-//! Limitation: an option whose value is only echoed in the output counts
-//! as changing it; the cases avoid reference outputs that echo the option.
+//! An option whose value is only echoed fails too: a variant whose new
+//! output lines all print the value as given, with nothing else changed,
+//! counts as ignored. (A value printed in another form, e.g. 1e-3 as
+//! 0.001, escapes that check; the cases avoid reference outputs that echo.)
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -206,6 +208,48 @@ fn vehicle_cases(base: &[String]) -> Vec<Case> {
     cases
 }
 
+/// The option's value when the variant's output differs from the
+/// reference's only by printing that value (an option read and echoed but
+/// not used): same status, files and number of lines, and in every line
+/// that differs, every word (split at spaces and `,;:=[]{}()"`) that
+/// differs holds the value as given on the command line, as a whole
+/// (`5` in `5` or `5.00`, not in `15`, `5m` or `5e-1`).
+fn echoed_only(case: &Case, reference: &Outcome, variant: &Outcome) -> Option<String> {
+    let i = case.variant.iter().rposition(|a| a == case.option)?;
+    let value = case.variant.get(i + 1).filter(|v| !v.starts_with("--"))?;
+    if reference.success != variant.success || reference.files != variant.files {
+        return None;
+    }
+    let (r, v) = (String::from_utf8_lossy(&reference.stdout), String::from_utf8_lossy(&variant.stdout));
+    let (r, v): (Vec<&str>, Vec<&str>) = (r.lines().collect(), v.lines().collect());
+    if r.len() != v.len() {
+        return None;
+    }
+    let words = |l: &str| -> Vec<String> {
+        l.split(|c: char| c.is_whitespace() || ",;:=[]{}()\"".contains(c)).filter(|w| !w.is_empty()).map(String::from).collect()
+    };
+    let echo = r.iter().zip(&v).filter(|(a, b)| a != b).all(|(a, b)| {
+        let (a, b) = (words(a), words(b));
+        a.len() == b.len() && a.iter().zip(&b).filter(|(x, y)| x != y).all(|(_, y)| holds_word(y, value))
+    });
+    echo.then(|| value.clone())
+}
+
+/// True when `line` holds `word` not joined to other digits, a decimal
+/// point or an exponent (trailing zeros after a point allowed).
+fn holds_word(line: &str, word: &str) -> bool {
+    let number_char = |c: char| c.is_ascii_alphanumeric() || c == '.' || c == '_';
+    line.match_indices(word).any(|(at, _)| {
+        let before = line[..at].chars().next_back();
+        let rest = &line[at + word.len()..];
+        let rest = match rest.strip_prefix('.') {
+            Some(r) if r.starts_with('0') => r.trim_start_matches('0'),
+            _ => rest,
+        };
+        !before.is_some_and(number_char) && !rest.chars().next().is_some_and(number_char)
+    })
+}
+
 /// Runs every case of `command` and checks it; every option of the help
 /// must have exactly one case.
 fn check(command: &str, cases: Vec<Case>) {
@@ -241,6 +285,13 @@ fn check(command: &str, cases: Vec<Case>) {
             if v.outcome == references[reference].1 {
                 failures.push(format!(
                     "{}: accepted and ignored (the output is that of `railfmu {}`):\n{}",
+                    case.option,
+                    case.reference.join(" "),
+                    show(&case.variant, &v)
+                ));
+            } else if let Some(value) = echoed_only(case, &references[reference].1, &v.outcome) {
+                failures.push(format!(
+                    "{}: only echoed (every new line of the output holds `{value}`, nothing else changed against `railfmu {}`):\n{}",
                     case.option,
                     case.reference.join(" "),
                     show(&case.variant, &v)
@@ -555,4 +606,20 @@ fn hunting() {
         add("--plot", &b, &["--plot", "hunting.svg"]),
     ]);
     check("hunting", cases);
+}
+
+/// The echo check on made-up outputs: a header that only prints the new
+/// speed is an echo; a changed result beside it, or a one-line JSON whose
+/// numbers change, is not.
+#[test]
+fn the_echo_check_tells_an_echo_from_a_change() {
+    let case = add("--speed", &s(&["eigen"]), &["--speed", "50"]);
+    let out = |text: &str| Outcome { success: true, stdout: text.as_bytes().to_vec(), files: BTreeMap::new() };
+    let reference = out("coach at V = 30 m/s\n  -1.2500   6.2800\n");
+    assert_eq!(echoed_only(&case, &reference, &out("coach at V = 50 m/s\n  -1.2500   6.2800\n")).as_deref(), Some("50"));
+    assert_eq!(echoed_only(&case, &reference, &out("coach at V = 50.00 m/s\n  -1.2500   6.2800\n")).as_deref(), Some("50"));
+    assert_eq!(echoed_only(&case, &reference, &out("coach at V = 50 m/s\n  -0.7500   7.1000\n")), None);
+    let json = out("{\"speeds\":[30.0,40.0],\"re\":[-1.25,-0.5]}\n");
+    assert_eq!(echoed_only(&case, &json, &out("{\"speeds\":[50.0,60.0],\"re\":[-0.75,0.25]}\n")), None);
+    assert!(holds_word("V = 50 m/s", "50") && !holds_word("V = 150 m/s", "50") && !holds_word("5e-1", "5") && !holds_word("50.5", "50"));
 }
