@@ -3,7 +3,12 @@
 //! track is `--track FILE`, else the curve entry of `--radius`, else the
 //! vehicle file's `[track]`, else straight, perfect track. The CSV
 //! has a column for every output, the lateral accelerations `….ay`
-//! (ÿ + V²κ − g·φ0) among them.
+//! (ÿ + V²κ − g·φ0) among them, and the speed V.
+//!
+//! The speed may change during the run (`--ramp`, `--speed-profile`): it is
+//! the FMU's input V, set at every communication point and held over the
+//! step that follows, exactly as a co-simulation master drives the FMU
+//! (set V(tₖ), read the outputs, step from tₖ).
 
 use super::CliResult;
 use super::common::{VehicleArgs, check_speed};
@@ -18,9 +23,19 @@ use std::path::PathBuf;
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
-    /// Forward speed, m/s (default: the vehicle's).
+    /// Forward speed, m/s (default: the vehicle's); with --ramp the speed at t = 0.
     #[arg(long)]
     pub speed: Option<f64>,
+    /// Speed ramp, m/s² (negative: slowing down): V(t) = V0 + A·t from the
+    /// start speed V0 (--speed or the vehicle's). The speed at --stop-time
+    /// must lie in the allowed range.
+    #[arg(long, value_name = "A", allow_hyphen_values = true, conflicts_with = "speed_profile")]
+    pub ramp: Option<f64>,
+    /// Speed history: a CSV file of `time,speed` rows (s, m/s), an optional
+    /// `time,speed` header first, times increasing from at most 0 to at
+    /// least --stop-time, linearly interpolated.
+    #[arg(long, value_name = "FILE", conflicts_with = "speed")]
+    pub speed_profile: Option<PathBuf>,
     /// Simulated time, s.
     #[arg(long, default_value_t = 5.0)]
     pub stop_time: f64,
@@ -61,10 +76,22 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: &Args) -> CliResult {
     let desc = args.vehicle.load()?;
-    let speed = check_speed("--speed", args.speed.unwrap_or(desc.speed))?;
     if !(args.stop_time.is_finite() && args.stop_time > 0.0 && args.step > 0.0 && args.step <= args.stop_time) {
         return Err("--stop-time must be > 0 and 0 < --step <= --stop-time (s)".into());
     }
+    let history = match (&args.speed_profile, args.ramp) {
+        (Some(p), _) => SpeedHistory::Profile(read_profile(p, args.stop_time)?),
+        (None, Some(a)) => {
+            let v0 = check_speed("--speed", args.speed.unwrap_or(desc.speed))?;
+            if !a.is_finite() {
+                return Err(format!("--ramp {a}: must be a finite acceleration in m/s²").into());
+            }
+            check_speed(&format!("--ramp {a}: the speed at --stop-time {} s,", args.stop_time), v0 + a * args.stop_time)?;
+            SpeedHistory::Ramp { v0, a }
+        }
+        (None, None) => SpeedHistory::Constant(check_speed("--speed", args.speed.unwrap_or(desc.speed))?),
+    };
+    let speed = history.at(0.0);
     // Given here, the track replaces the vehicle file's [track], which
     // `Simulation::new_in` has already built.
     let track = match (&args.track, args.radius) {
@@ -94,9 +121,10 @@ pub fn run(args: &Args) -> CliResult {
     sim.initialize()?;
     let outputs: Vec<(String, u32)> =
         sim.variables().iter().filter(|v| v.causality == Causality::Output).map(|v| (v.name.clone(), v.vr)).collect();
+    let v_ref = sim.vr("V").ok_or("the simulation has no input V")?;
     let mut rows: Vec<Vec<f64>> = Vec::new();
     let record = |sim: &mut Simulation, rows: &mut Vec<Vec<f64>>| -> CliResult {
-        let mut r = vec![sim.time(), sim.distance()];
+        let mut r = vec![sim.time(), sim.distance(), sim.value(v_ref)?];
         for (_, vr) in &outputs {
             r.push(sim.value(*vr)?);
         }
@@ -108,8 +136,15 @@ pub fn run(args: &Args) -> CliResult {
     let show = std::io::IsTerminal::is_terminal(&std::io::stderr());
     let mut ended = None;
     for k in 0..n {
-        match sim.do_step(k as f64 * args.step, args.step)? {
-            StepOutcome::Completed => record(&mut sim, &mut rows)?,
+        // From the model's own time, as the FMU steps (its sum of steps).
+        match sim.do_step(sim.time(), args.step)? {
+            StepOutcome::Completed => {
+                // The input of the next step, set before the outputs are read.
+                if !matches!(history, SpeedHistory::Constant(_)) {
+                    sim.set_real(v_ref, history.at((k + 1) as f64 * args.step))?;
+                }
+                record(&mut sim, &mut rows)?
+            }
             StepOutcome::Terminated(reason) => {
                 ended = Some(reason);
                 break;
@@ -126,7 +161,7 @@ pub fn run(args: &Args) -> CliResult {
         Some(p) => Box::new(std::io::BufWriter::new(std::fs::File::create(p).map_err(|e| format!("cannot write {}: {e}", p.display()))?)),
         None => Box::new(std::io::stdout().lock()),
     };
-    let header: Vec<&str> = ["time", "s"].into_iter().chain(outputs.iter().map(|(n, _)| n.as_str())).collect();
+    let header: Vec<&str> = ["time", "s", "V"].into_iter().chain(outputs.iter().map(|(n, _)| n.as_str())).collect();
     writeln!(out, "{}", header.join(","))?;
     for r in &rows {
         writeln!(out, "{}", r.iter().map(|v| format!("{v:e}")).collect::<Vec<_>>().join(","))?;
@@ -143,7 +178,7 @@ pub fn run(args: &Args) -> CliResult {
                 .collect()
         };
         let mut charts = vec![Chart {
-            title: format!("{}: V = {speed} m/s", sim.description().name),
+            title: format!("{}: {}", sim.description().name, history.label()),
             x_label: "time (s)".into(),
             y_label: "lateral displacement (mm)".into(),
             series: series(&|h: &str| h.starts_with("wheelset[") && h.ends_with("].y"), 1e3),
@@ -173,4 +208,109 @@ pub fn run(args: &Args) -> CliResult {
         return Err(format!("the run ended early at t = {:.4} s: {reason}", sim.time()).into());
     }
     Ok(())
+}
+
+/// The speed V over the run.
+enum SpeedHistory {
+    /// Constant, m/s.
+    Constant(f64),
+    /// V0 + A·t (m/s, m/s²).
+    Ramp { v0: f64, a: f64 },
+    /// Points (time s, speed m/s), times increasing, linearly interpolated.
+    Profile(Vec<(f64, f64)>),
+}
+
+impl SpeedHistory {
+    /// The speed at time `t` (s).
+    fn at(&self, t: f64) -> f64 {
+        match self {
+            SpeedHistory::Constant(v) => *v,
+            SpeedHistory::Ramp { v0, a } => v0 + a * t,
+            SpeedHistory::Profile(p) => {
+                let k = p.partition_point(|q| q.0 <= t).clamp(1, p.len() - 1);
+                let ((t0, v0), (t1, v1)) = (p[k - 1], p[k]);
+                v0 + (v1 - v0) * ((t - t0) / (t1 - t0)).clamp(0.0, 1.0)
+            }
+        }
+    }
+
+    /// For the plot's title.
+    fn label(&self) -> String {
+        match self {
+            SpeedHistory::Constant(v) => format!("V = {v} m/s"),
+            SpeedHistory::Ramp { v0, a } => format!("V = {v0} m/s + {a} m/s² · t"),
+            SpeedHistory::Profile(_) => "V from the speed profile".into(),
+        }
+    }
+}
+
+/// Largest speed-profile file read, bytes.
+pub const MAX_PROFILE_BYTES: u64 = 8 << 20;
+/// Most rows of a speed profile.
+pub const MAX_PROFILE_ROWS: usize = 200_000;
+
+/// Reads a `--speed-profile` CSV: `time,speed` rows (s, m/s), an optional
+/// header `time,speed`, blank lines and `#` comments ignored. Times increase
+/// strictly, the first at most 0 and the last at least `stop_time`; every
+/// speed lies in the allowed range. An error names the file and the line.
+fn read_profile(path: &std::path::Path, stop_time: f64) -> Result<Vec<(f64, f64)>, String> {
+    use std::io::Read;
+    let name = format!("--speed-profile {}", path.display());
+    // Only a regular file: a FIFO or device could block or never end.
+    let meta = std::fs::metadata(path).map_err(|e| format!("{name}: {e}"))?;
+    if !meta.is_file() {
+        return Err(format!("{name}: not a regular file"));
+    }
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .map_err(|e| format!("{name}: {e}"))?
+        .take(MAX_PROFILE_BYTES + 1)
+        .read_to_string(&mut text)
+        .map_err(|e| format!("{name}: {e} (a UTF-8 text file of time,speed rows is expected)"))?;
+    if text.len() as u64 > MAX_PROFILE_BYTES {
+        return Err(format!("{name}: larger than {MAX_PROFILE_BYTES} bytes (MAX_PROFILE_BYTES)"));
+    }
+    let mut points: Vec<(f64, f64)> = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let at = |m: String| format!("{name} line {}: {m}", i + 1);
+        let line = line.trim().trim_start_matches('\u{feff}');
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if points.is_empty() && fields.first().is_some_and(|f| f.parse::<f64>().is_err()) {
+            if fields.len() == 2 && fields[0].eq_ignore_ascii_case("time") && fields[1].eq_ignore_ascii_case("speed") {
+                continue;
+            }
+            return Err(at(format!("'{line}': expected the header time,speed or a row of two numbers time,speed (s, m/s)")));
+        }
+        if fields.len() != 2 {
+            return Err(at(format!("'{line}': expected two fields time,speed (s, m/s), found {}", fields.len())));
+        }
+        let num = |f: &str, what: &str| -> Result<f64, String> {
+            match f.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(at(format!("{what} '{f}' is not a finite number"))),
+            }
+        };
+        let (t, v) = (num(fields[0], "time")?, num(fields[1], "speed")?);
+        check_speed("speed", v).map_err(at)?;
+        if let Some(&(tp, _)) = points.last()
+            && t <= tp
+        {
+            return Err(at(format!("time {t} s does not increase (the row before has {tp} s)")));
+        }
+        if points.len() == MAX_PROFILE_ROWS {
+            return Err(at(format!("more than {MAX_PROFILE_ROWS} rows (MAX_PROFILE_ROWS)")));
+        }
+        points.push((t, v));
+    }
+    match (points.first(), points.last()) {
+        (Some(&(t0, _)), Some(&(t1, _))) if t0 <= 0.0 && t1 >= stop_time && points.len() >= 2 => Ok(points),
+        (None, _) => Err(format!("{name}: no rows; expected time,speed rows (s, m/s) from t <= 0 to t >= --stop-time")),
+        (Some(&(t0, _)), Some(&(t1, _))) => Err(format!(
+            "{name}: the rows span {t0} … {t1} s; they must cover the run, from t <= 0 to t >= --stop-time {stop_time} s, with at least two rows"
+        )),
+        _ => unreachable!("first and last exist together"),
+    }
 }

@@ -471,8 +471,10 @@ impl Simulation {
         let old = self.state.values[vr as usize];
         self.state.values[vr as usize] = value;
         // Before initialisation the outputs show the start values.
-        if let (Role::StartValue(i), false) = (role, self.state.initialized) {
-            self.state.x[i] = value;
+        match (role, self.state.initialized) {
+            (Role::StartValue(i), false) => self.state.x[i] = value,
+            (Role::RateStart(i), false) => self.state.x[self.asm.coords.len() + i] = value,
+            _ => {}
         }
         if let (Role::Speed, true, Some(nl)) = (role, self.state.initialized, &self.nonlinear) {
             for (k, w) in self.asm.wheelsets.iter().enumerate() {
@@ -518,8 +520,11 @@ impl Simulation {
     pub fn initialize(&mut self) -> Result<(), SimError> {
         self.prepare()?;
         for (v, val) in self.vars.iter().zip(&self.state.values) {
-            if let Role::StartValue(i) = v.role {
-                self.state.x[i] = *val;
+            match v.role {
+                Role::StartValue(i) => self.state.x[i] = *val,
+                // The state is [q, q̇, …] in both models.
+                Role::RateStart(i) => self.state.x[self.asm.coords.len() + i] = *val,
+                _ => {}
             }
         }
         self.state.initialized = true;

@@ -51,6 +51,8 @@ pub enum Role {
     VehicleParameter(usize),
     /// Start value of coordinate i.
     StartValue(usize),
+    /// Start value of the rate of coordinate i.
+    RateStart(usize),
     /// Coordinate i.
     Coordinate(usize),
     /// Rate of coordinate i.
@@ -390,6 +392,14 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
         let n = coordinate_variable_name(asm, i);
         let u = unit_of(asm.coords[i].freedom);
         push(format!("{n}_start"), Parameter, Fixed, u, format!("initial value of {n}"), Some(0.0), Role::StartValue(i));
+    }
+    for i in 0..asm.coords.len() {
+        let n = coordinate_variable_name(asm, i);
+        let u = match asm.coords[i].freedom {
+            Freedom::Y => "m/s",
+            _ => "rad/s",
+        };
+        push(format!("{n}_rate_start"), Parameter, Fixed, u, format!("initial rate of change of {n}"), Some(0.0), Role::RateStart(i));
     }
     for i in 0..asm.coords.len() {
         let n = coordinate_variable_name(asm, i);

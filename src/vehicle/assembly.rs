@@ -421,10 +421,19 @@ impl Assembly {
                 spring: spring.clone(),
                 damper: damper.clone(),
             });
-            for (v, name) in [(stiffness, "stiffness"), (damping, "damping")] {
-                if v < 0.0 {
-                    return Err(VehicleError::field(f(name), format!("{v}: must be >= 0")));
-                }
+            // A negative stiffness only where the element declares it (a
+            // preload or gravitational roll stiffness); damping never.
+            if stiffness < 0.0 && !e.allow_negative {
+                return Err(VehicleError::field(
+                    f("stiffness"),
+                    format!(
+                        "{stiffness}: must be >= 0; set allow_negative = true on element '{}' for a destabilising stiffness (preload or gravitational roll stiffness)",
+                        e.name
+                    ),
+                ));
+            }
+            if damping < 0.0 {
+                return Err(VehicleError::field(f("damping"), format!("{damping}: must be >= 0")));
             }
             let series_stiffness = match &e.series_stiffness {
                 None => None,

@@ -272,9 +272,18 @@ pub struct ElementSpec {
     /// lateral row, m for a yaw row) when all coordinates are zero.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub curvature: Option<Value>,
-    /// Stiffness (N/m, N·m/rad): default 0.
+    /// Stiffness (N/m, N·m/rad): default 0. Must be ≥ 0 unless
+    /// `allow_negative` is set.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stiffness: Option<Value>,
+    /// Allows a negative `stiffness`: an element that stands for a
+    /// destabilising effect rather than a spring, such as the roll moment of
+    /// vertical preloads acting above or below a centre of mass (a roll
+    /// element of stiffness −W·h). Whether the vehicle stays stable is then
+    /// for the analyses to say (eigenvalues, critical speed). Damping,
+    /// series and stop stiffnesses stay ≥ 0.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub allow_negative: bool,
     /// Damping (N·s/m, N·m·s/rad): default 0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub damping: Option<Value>,
