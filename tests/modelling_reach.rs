@@ -135,7 +135,20 @@ const H: f64 = 1e-5;
 /// the library simulation), and the rate outputs start at them.
 #[test]
 fn rate_start_is_the_initial_slope_of_the_free_response() {
-    let mut sim = Simulation::new(vehicle::load("wickens-two-axle").unwrap()).unwrap();
+    initial_slopes(vehicle::load("wickens-two-axle").unwrap());
+}
+
+/// The same in the nonlinear model (linearised coned geometry, linear creep
+/// law): its state also starts with [q, q̇].
+#[test]
+fn rate_start_is_the_initial_slope_in_the_nonlinear_model() {
+    let mut desc = vehicle::load("wickens-two-axle").unwrap();
+    desc.contact = Some(railfmu::vehicle::ContactSpec::coned("linear"));
+    initial_slopes(desc);
+}
+
+fn initial_slopes(desc: Description) {
+    let mut sim = Simulation::new(desc).unwrap();
     for (c, r) in RATES {
         let vr = sim.vr(&format!("{c}_rate_start")).unwrap_or_else(|| panic!("no {c}_rate_start"));
         sim.set_real(vr, r).unwrap();
