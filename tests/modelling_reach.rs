@@ -324,7 +324,7 @@ fn bad_speed_profiles_are_refused_with_the_line() {
         ("0,20\n0.2,21\n0.2,22\n0.5,20\n", &["line 3", "does not increase"]),
         ("0,20\n0.2,-5\n0.5,20\n", &["line 2", "must be a speed > 0"]),
         ("velocity,time\n0,20\n", &["line 1", "header time,speed"]),
-        ("0,20\n0.3,20\n", &["span 0 … 0.3 s", "--stop-time 0.4"]),
+        ("0,20\n0.3,20\n", &["span 0 … 0.3 s", "t >= 0.4 s (--stop-time"]),
         ("# nothing\n", &["no rows"]),
     ];
     for (text, parts) in cases {

@@ -79,14 +79,18 @@ pub fn run(args: &Args) -> CliResult {
     if !(args.stop_time.is_finite() && args.stop_time > 0.0 && args.step > 0.0 && args.step <= args.stop_time) {
         return Err("--stop-time must be > 0 and 0 < --step <= --stop-time (s)".into());
     }
+    // The last communication point (--stop-time rounded to whole steps):
+    // the speed history must reach it.
+    let n = (args.stop_time / args.step).round() as usize;
+    let t_end = (n as f64 * args.step).max(args.stop_time);
     let history = match (&args.speed_profile, args.ramp) {
-        (Some(p), _) => SpeedHistory::Profile(read_profile(p, args.stop_time)?),
+        (Some(p), _) => SpeedHistory::Profile(read_profile(p, t_end)?),
         (None, Some(a)) => {
             let v0 = check_speed("--speed", args.speed.unwrap_or(desc.speed))?;
             if !a.is_finite() {
                 return Err(format!("--ramp {a}: must be a finite acceleration in m/s²").into());
             }
-            check_speed(&format!("--ramp {a}: the speed at --stop-time {} s,", args.stop_time), v0 + a * args.stop_time)?;
+            check_speed(&format!("--ramp {a}: the speed at the end of the run (--stop-time, {t_end} s),"), v0 + a * t_end)?;
             SpeedHistory::Ramp { v0, a }
         }
         (None, None) => SpeedHistory::Constant(check_speed("--speed", args.speed.unwrap_or(desc.speed))?),
@@ -132,7 +136,6 @@ pub fn run(args: &Args) -> CliResult {
         Ok(())
     };
     record(&mut sim, &mut rows)?;
-    let n = (args.stop_time / args.step).round() as usize;
     let show = std::io::IsTerminal::is_terminal(&std::io::stderr());
     let mut ended = None;
     for k in 0..n {
@@ -251,7 +254,8 @@ pub const MAX_PROFILE_ROWS: usize = 200_000;
 
 /// Reads a `--speed-profile` CSV: `time,speed` rows (s, m/s), an optional
 /// header `time,speed`, blank lines and `#` comments ignored. Times increase
-/// strictly, the first at most 0 and the last at least `stop_time`; every
+/// strictly, the first at most 0 and the last at least `stop_time` (the
+/// run's last communication point); every
 /// speed lies in the allowed range. An error names the file and the line.
 fn read_profile(path: &std::path::Path, stop_time: f64) -> Result<Vec<(f64, f64)>, String> {
     use std::io::Read;
@@ -309,7 +313,7 @@ fn read_profile(path: &std::path::Path, stop_time: f64) -> Result<Vec<(f64, f64)
         (Some(&(t0, _)), Some(&(t1, _))) if t0 <= 0.0 && t1 >= stop_time && points.len() >= 2 => Ok(points),
         (None, _) => Err(format!("{name}: no rows; expected time,speed rows (s, m/s) from t <= 0 to t >= --stop-time")),
         (Some(&(t0, _)), Some(&(t1, _))) => Err(format!(
-            "{name}: the rows span {t0} … {t1} s; they must cover the run, from t <= 0 to t >= --stop-time {stop_time} s, with at least two rows"
+            "{name}: the rows span {t0} … {t1} s; they must cover the run, from t <= 0 to t >= {stop_time} s (--stop-time, in whole --step), with at least two rows"
         )),
         _ => unreachable!("first and last exist together"),
     }
