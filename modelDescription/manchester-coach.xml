@@ -370,261 +370,312 @@
       <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="wheelset[1].y" valueReference="77" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[1].y_rate_start" valueReference="77" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="wheelset[1].psi" valueReference="78" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[1].psi_rate_start" valueReference="78" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="wheelset[2].y" valueReference="79" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[2].y_rate_start" valueReference="79" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="wheelset[2].psi" valueReference="80" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[2].psi_rate_start" valueReference="80" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="wheelset[3].y" valueReference="81" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[3].y_rate_start" valueReference="81" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="wheelset[3].psi" valueReference="82" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[3].psi_rate_start" valueReference="82" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="wheelset[4].y" valueReference="83" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[4].y_rate_start" valueReference="83" causality="parameter" variability="fixed" description="initial rate of change of wheelset[4].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="wheelset[4].psi" valueReference="84" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[4].psi_rate_start" valueReference="84" causality="parameter" variability="fixed" description="initial rate of change of wheelset[4].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="body.y" valueReference="85" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="body.y_rate_start" valueReference="85" causality="parameter" variability="fixed" description="initial rate of change of body.y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="body.phi" valueReference="86" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.phi_rate_start" valueReference="86" causality="parameter" variability="fixed" description="initial rate of change of body.phi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="body.psi" valueReference="87" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.psi_rate_start" valueReference="87" causality="parameter" variability="fixed" description="initial rate of change of body.psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="f1.y" valueReference="88" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="f1.y_rate_start" valueReference="88" causality="parameter" variability="fixed" description="initial rate of change of f1.y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="f1.phi" valueReference="89" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+    <ScalarVariable name="f1.phi_rate_start" valueReference="89" causality="parameter" variability="fixed" description="initial rate of change of f1.phi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="f1.psi" valueReference="90" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="f1.psi_rate_start" valueReference="90" causality="parameter" variability="fixed" description="initial rate of change of f1.psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="f2.y" valueReference="91" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="f2.y_rate_start" valueReference="91" causality="parameter" variability="fixed" description="initial rate of change of f2.y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="f2.phi" valueReference="92" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+    <ScalarVariable name="f2.phi_rate_start" valueReference="92" causality="parameter" variability="fixed" description="initial rate of change of f2.phi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="f2.psi" valueReference="93" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="f2.psi_rate_start" valueReference="93" causality="parameter" variability="fixed" description="initial rate of change of f2.psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="wheelset[1].y_rate" valueReference="94" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[1].y" valueReference="94" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="wheelset[1].psi_rate" valueReference="95" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[1].psi" valueReference="95" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="wheelset[2].y_rate" valueReference="96" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[2].y" valueReference="96" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="wheelset[2].psi_rate" valueReference="97" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[2].psi" valueReference="97" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="wheelset[3].y_rate" valueReference="98" causality="output" variability="continuous" description="rate of change of wheelset[3].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[3].y" valueReference="98" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="wheelset[3].psi_rate" valueReference="99" causality="output" variability="continuous" description="rate of change of wheelset[3].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[3].psi" valueReference="99" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="wheelset[4].y_rate" valueReference="100" causality="output" variability="continuous" description="rate of change of wheelset[4].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[4].y" valueReference="100" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="wheelset[4].psi_rate" valueReference="101" causality="output" variability="continuous" description="rate of change of wheelset[4].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[4].psi" valueReference="101" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="body.y_rate" valueReference="102" causality="output" variability="continuous" description="rate of change of body.y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="body.y" valueReference="102" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="body.phi_rate" valueReference="103" causality="output" variability="continuous" description="rate of change of body.phi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="body.phi" valueReference="103" causality="output" variability="continuous" description="roll angle">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="body.psi_rate" valueReference="104" causality="output" variability="continuous" description="rate of change of body.psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="body.psi" valueReference="104" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="f1.y_rate" valueReference="105" causality="output" variability="continuous" description="rate of change of f1.y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="f1.y" valueReference="105" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="f1.phi_rate" valueReference="106" causality="output" variability="continuous" description="rate of change of f1.phi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="f1.phi" valueReference="106" causality="output" variability="continuous" description="roll angle">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="f1.psi_rate" valueReference="107" causality="output" variability="continuous" description="rate of change of f1.psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="f1.psi" valueReference="107" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="f2.y_rate" valueReference="108" causality="output" variability="continuous" description="rate of change of f2.y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="f2.y" valueReference="108" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="f2.phi_rate" valueReference="109" causality="output" variability="continuous" description="rate of change of f2.phi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="f2.phi" valueReference="109" causality="output" variability="continuous" description="roll angle">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="f2.psi_rate" valueReference="110" causality="output" variability="continuous" description="rate of change of f2.psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="f2.psi" valueReference="110" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="wheelset[1].ay" valueReference="111" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[1].y_rate" valueReference="111" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="wheelset[2].ay" valueReference="112" causality="output" variability="continuous" description="lateral acceleration of wheelset[2].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[1].psi_rate" valueReference="112" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="wheelset[3].ay" valueReference="113" causality="output" variability="continuous" description="lateral acceleration of wheelset[3].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[2].y_rate" valueReference="113" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="wheelset[4].ay" valueReference="114" causality="output" variability="continuous" description="lateral acceleration of wheelset[4].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[2].psi_rate" valueReference="114" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="body.ay" valueReference="115" causality="output" variability="continuous" description="lateral acceleration of body.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[3].y_rate" valueReference="115" causality="output" variability="continuous" description="rate of change of wheelset[3].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="f1.ay" valueReference="116" causality="output" variability="continuous" description="lateral acceleration of f1.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[3].psi_rate" valueReference="116" causality="output" variability="continuous" description="rate of change of wheelset[3].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="f2.ay" valueReference="117" causality="output" variability="continuous" description="lateral acceleration of f2.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[4].y_rate" valueReference="117" causality="output" variability="continuous" description="rate of change of wheelset[4].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="wheelset[1].left.Fx" valueReference="118" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[4].psi_rate" valueReference="118" causality="output" variability="continuous" description="rate of change of wheelset[4].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="wheelset[1].left.Fy" valueReference="119" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="body.y_rate" valueReference="119" causality="output" variability="continuous" description="rate of change of body.y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="wheelset[1].right.Fx" valueReference="120" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="body.phi_rate" valueReference="120" causality="output" variability="continuous" description="rate of change of body.phi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="wheelset[1].right.Fy" valueReference="121" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="body.psi_rate" valueReference="121" causality="output" variability="continuous" description="rate of change of body.psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="wheelset[2].left.Fx" valueReference="122" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="f1.y_rate" valueReference="122" causality="output" variability="continuous" description="rate of change of f1.y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="wheelset[2].left.Fy" valueReference="123" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="f1.phi_rate" valueReference="123" causality="output" variability="continuous" description="rate of change of f1.phi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="wheelset[2].right.Fx" valueReference="124" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="f1.psi_rate" valueReference="124" causality="output" variability="continuous" description="rate of change of f1.psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="wheelset[2].right.Fy" valueReference="125" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="f2.y_rate" valueReference="125" causality="output" variability="continuous" description="rate of change of f2.y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="wheelset[3].left.Fx" valueReference="126" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="f2.phi_rate" valueReference="126" causality="output" variability="continuous" description="rate of change of f2.phi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="wheelset[3].left.Fy" valueReference="127" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="f2.psi_rate" valueReference="127" causality="output" variability="continuous" description="rate of change of f2.psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="wheelset[3].right.Fx" valueReference="128" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[1].ay" valueReference="128" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="wheelset[3].right.Fy" valueReference="129" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[2].ay" valueReference="129" causality="output" variability="continuous" description="lateral acceleration of wheelset[2].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="wheelset[4].left.Fx" valueReference="130" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[3].ay" valueReference="130" causality="output" variability="continuous" description="lateral acceleration of wheelset[3].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="wheelset[4].left.Fy" valueReference="131" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[4].ay" valueReference="131" causality="output" variability="continuous" description="lateral acceleration of wheelset[4].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="wheelset[4].right.Fx" valueReference="132" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="body.ay" valueReference="132" causality="output" variability="continuous" description="lateral acceleration of body.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="wheelset[4].right.Fy" valueReference="133" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="f1.ay" valueReference="133" causality="output" variability="continuous" description="lateral acceleration of f1.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="stability.margin" valueReference="134" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
-      <Real unit="1/s"/>
+    <ScalarVariable name="f2.ay" valueReference="134" causality="output" variability="continuous" description="lateral acceleration of f2.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="stability.frequency" valueReference="135" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
+    <ScalarVariable name="wheelset[1].left.Fx" valueReference="135" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="wheelset[1].left.Fy" valueReference="136" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="wheelset[1].right.Fx" valueReference="137" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="wheelset[1].right.Fy" valueReference="138" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="wheelset[2].left.Fx" valueReference="139" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="wheelset[2].left.Fy" valueReference="140" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="wheelset[2].right.Fx" valueReference="141" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="wheelset[2].right.Fy" valueReference="142" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="wheelset[3].left.Fx" valueReference="143" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="wheelset[3].left.Fy" valueReference="144" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="wheelset[3].right.Fx" valueReference="145" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="wheelset[3].right.Fy" valueReference="146" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="wheelset[4].left.Fx" valueReference="147" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="wheelset[4].left.Fy" valueReference="148" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="wheelset[4].right.Fx" valueReference="149" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="wheelset[4].right.Fy" valueReference="150" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="stability.margin" valueReference="151" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="stability.frequency" valueReference="152" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
@@ -642,50 +693,50 @@
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
       <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="113" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="114" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="115" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="116" dependencies="3 4" dependenciesKind="dependent dependent"/>
-      <Unknown index="117" dependencies="3 4" dependenciesKind="dependent dependent"/>
-      <Unknown index="118" dependencies="3 4" dependenciesKind="dependent dependent"/>
-      <Unknown index="119" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="120" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="121" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="122" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="123" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="124" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="125" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="126" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="127" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="128" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="129" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="130" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="131" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="132" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="133" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="134" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="135" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="136" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="3 4" dependenciesKind="dependent dependent"/>
+      <Unknown index="134" dependencies="3 4" dependenciesKind="dependent dependent"/>
+      <Unknown index="135" dependencies="3 4" dependenciesKind="dependent dependent"/>
+      <Unknown index="136" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="137" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="138" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="139" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="140" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="141" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="142" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="143" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="144" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="145" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="146" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="147" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="148" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="149" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="150" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="151" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="152" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="153" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
@@ -728,6 +779,23 @@
       <Unknown index="134"/>
       <Unknown index="135"/>
       <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

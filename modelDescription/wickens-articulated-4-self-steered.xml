@@ -298,230 +298,272 @@
       <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="wheelset[1].y" valueReference="59" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[1].y_rate_start" valueReference="59" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="wheelset[1].psi" valueReference="60" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[1].psi_rate_start" valueReference="60" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="wheelset[2].y" valueReference="61" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[2].y_rate_start" valueReference="61" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="wheelset[2].psi" valueReference="62" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[2].psi_rate_start" valueReference="62" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="wheelset[3].y" valueReference="63" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[3].y_rate_start" valueReference="63" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="wheelset[3].psi" valueReference="64" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[3].psi_rate_start" valueReference="64" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="wheelset[4].y" valueReference="65" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[4].y_rate_start" valueReference="65" causality="parameter" variability="fixed" description="initial rate of change of wheelset[4].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="wheelset[4].psi" valueReference="66" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[4].psi_rate_start" valueReference="66" causality="parameter" variability="fixed" description="initial rate of change of wheelset[4].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="b.y" valueReference="67" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="b.y_rate_start" valueReference="67" causality="parameter" variability="fixed" description="initial rate of change of b.y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="b.phi" valueReference="68" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+    <ScalarVariable name="b.phi_rate_start" valueReference="68" causality="parameter" variability="fixed" description="initial rate of change of b.phi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="b.psi" valueReference="69" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="b.psi_rate_start" valueReference="69" causality="parameter" variability="fixed" description="initial rate of change of b.psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="d.y" valueReference="70" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="d.y_rate_start" valueReference="70" causality="parameter" variability="fixed" description="initial rate of change of d.y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="d.phi" valueReference="71" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+    <ScalarVariable name="d.phi_rate_start" valueReference="71" causality="parameter" variability="fixed" description="initial rate of change of d.phi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="d.psi" valueReference="72" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="d.psi_rate_start" valueReference="72" causality="parameter" variability="fixed" description="initial rate of change of d.psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="wheelset[1].y_rate" valueReference="73" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[1].y" valueReference="73" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="wheelset[1].psi_rate" valueReference="74" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[1].psi" valueReference="74" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="wheelset[2].y_rate" valueReference="75" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[2].y" valueReference="75" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="wheelset[2].psi_rate" valueReference="76" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[2].psi" valueReference="76" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="wheelset[3].y_rate" valueReference="77" causality="output" variability="continuous" description="rate of change of wheelset[3].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[3].y" valueReference="77" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="wheelset[3].psi_rate" valueReference="78" causality="output" variability="continuous" description="rate of change of wheelset[3].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[3].psi" valueReference="78" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="wheelset[4].y_rate" valueReference="79" causality="output" variability="continuous" description="rate of change of wheelset[4].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[4].y" valueReference="79" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="wheelset[4].psi_rate" valueReference="80" causality="output" variability="continuous" description="rate of change of wheelset[4].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[4].psi" valueReference="80" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="b.y_rate" valueReference="81" causality="output" variability="continuous" description="rate of change of b.y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="b.y" valueReference="81" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="b.phi_rate" valueReference="82" causality="output" variability="continuous" description="rate of change of b.phi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="b.phi" valueReference="82" causality="output" variability="continuous" description="roll angle">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="b.psi_rate" valueReference="83" causality="output" variability="continuous" description="rate of change of b.psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="b.psi" valueReference="83" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="d.y_rate" valueReference="84" causality="output" variability="continuous" description="rate of change of d.y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="d.y" valueReference="84" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="d.phi_rate" valueReference="85" causality="output" variability="continuous" description="rate of change of d.phi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="d.phi" valueReference="85" causality="output" variability="continuous" description="roll angle">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="d.psi_rate" valueReference="86" causality="output" variability="continuous" description="rate of change of d.psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="d.psi" valueReference="86" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="wheelset[1].ay" valueReference="87" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[1].y_rate" valueReference="87" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="wheelset[2].ay" valueReference="88" causality="output" variability="continuous" description="lateral acceleration of wheelset[2].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[1].psi_rate" valueReference="88" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="wheelset[3].ay" valueReference="89" causality="output" variability="continuous" description="lateral acceleration of wheelset[3].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[2].y_rate" valueReference="89" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="wheelset[4].ay" valueReference="90" causality="output" variability="continuous" description="lateral acceleration of wheelset[4].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[2].psi_rate" valueReference="90" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="b.ay" valueReference="91" causality="output" variability="continuous" description="lateral acceleration of b.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[3].y_rate" valueReference="91" causality="output" variability="continuous" description="rate of change of wheelset[3].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="d.ay" valueReference="92" causality="output" variability="continuous" description="lateral acceleration of d.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[3].psi_rate" valueReference="92" causality="output" variability="continuous" description="rate of change of wheelset[3].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="wheelset[1].left.Fx" valueReference="93" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[4].y_rate" valueReference="93" causality="output" variability="continuous" description="rate of change of wheelset[4].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="wheelset[1].left.Fy" valueReference="94" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[4].psi_rate" valueReference="94" causality="output" variability="continuous" description="rate of change of wheelset[4].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="wheelset[1].right.Fx" valueReference="95" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="b.y_rate" valueReference="95" causality="output" variability="continuous" description="rate of change of b.y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="wheelset[1].right.Fy" valueReference="96" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="b.phi_rate" valueReference="96" causality="output" variability="continuous" description="rate of change of b.phi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="wheelset[2].left.Fx" valueReference="97" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="b.psi_rate" valueReference="97" causality="output" variability="continuous" description="rate of change of b.psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="wheelset[2].left.Fy" valueReference="98" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="d.y_rate" valueReference="98" causality="output" variability="continuous" description="rate of change of d.y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="wheelset[2].right.Fx" valueReference="99" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="d.phi_rate" valueReference="99" causality="output" variability="continuous" description="rate of change of d.phi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="wheelset[2].right.Fy" valueReference="100" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="d.psi_rate" valueReference="100" causality="output" variability="continuous" description="rate of change of d.psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="wheelset[3].left.Fx" valueReference="101" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[1].ay" valueReference="101" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="wheelset[3].left.Fy" valueReference="102" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[2].ay" valueReference="102" causality="output" variability="continuous" description="lateral acceleration of wheelset[2].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="wheelset[3].right.Fx" valueReference="103" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[3].ay" valueReference="103" causality="output" variability="continuous" description="lateral acceleration of wheelset[3].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="wheelset[3].right.Fy" valueReference="104" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[4].ay" valueReference="104" causality="output" variability="continuous" description="lateral acceleration of wheelset[4].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="wheelset[4].left.Fx" valueReference="105" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="b.ay" valueReference="105" causality="output" variability="continuous" description="lateral acceleration of b.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="wheelset[4].left.Fy" valueReference="106" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="d.ay" valueReference="106" causality="output" variability="continuous" description="lateral acceleration of d.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="wheelset[4].right.Fx" valueReference="107" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+    <ScalarVariable name="wheelset[1].left.Fx" valueReference="107" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="wheelset[4].right.Fy" valueReference="108" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+    <ScalarVariable name="wheelset[1].left.Fy" valueReference="108" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="stability.margin" valueReference="109" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
-      <Real unit="1/s"/>
+    <ScalarVariable name="wheelset[1].right.Fx" valueReference="109" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="stability.frequency" valueReference="110" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
+    <ScalarVariable name="wheelset[1].right.Fy" valueReference="110" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="wheelset[2].left.Fx" valueReference="111" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="wheelset[2].left.Fy" valueReference="112" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="wheelset[2].right.Fx" valueReference="113" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="wheelset[2].right.Fy" valueReference="114" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="wheelset[3].left.Fx" valueReference="115" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="wheelset[3].left.Fy" valueReference="116" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="wheelset[3].right.Fx" valueReference="117" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="wheelset[3].right.Fy" valueReference="118" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="wheelset[4].left.Fx" valueReference="119" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="wheelset[4].left.Fy" valueReference="120" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="wheelset[4].right.Fx" valueReference="121" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="wheelset[4].right.Fy" valueReference="122" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="stability.margin" valueReference="123" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="stability.frequency" valueReference="124" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
@@ -536,46 +578,46 @@
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="92" dependencies="3 4" dependenciesKind="dependent dependent"/>
-      <Unknown index="93" dependencies="3 4" dependenciesKind="dependent dependent"/>
-      <Unknown index="94" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="95" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="96" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="97" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="98" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="99" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="100" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="101" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="102" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="103" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="104" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="105" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="106" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="107" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="103" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="3 4" dependenciesKind="dependent dependent"/>
+      <Unknown index="107" dependencies="3 4" dependenciesKind="dependent dependent"/>
       <Unknown index="108" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="109" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="110" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="111" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="110" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="111" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="112" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="113" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="114" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="115" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="116" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="117" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="118" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="119" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="120" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="121" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="122" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="123" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="124" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="125" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
       <Unknown index="76"/>
@@ -614,6 +656,20 @@
       <Unknown index="109"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

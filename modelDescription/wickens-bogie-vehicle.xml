@@ -310,261 +310,312 @@
       <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="wheelset[1].y" valueReference="62" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[1].y_rate_start" valueReference="62" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="wheelset[1].psi" valueReference="63" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[1].psi_rate_start" valueReference="63" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="wheelset[2].y" valueReference="64" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[2].y_rate_start" valueReference="64" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="wheelset[2].psi" valueReference="65" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[2].psi_rate_start" valueReference="65" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="wheelset[3].y" valueReference="66" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[3].y_rate_start" valueReference="66" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="wheelset[3].psi" valueReference="67" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[3].psi_rate_start" valueReference="67" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="wheelset[4].y" valueReference="68" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[4].y_rate_start" valueReference="68" causality="parameter" variability="fixed" description="initial rate of change of wheelset[4].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="wheelset[4].psi" valueReference="69" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[4].psi_rate_start" valueReference="69" causality="parameter" variability="fixed" description="initial rate of change of wheelset[4].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="body.y" valueReference="70" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="body.y_rate_start" valueReference="70" causality="parameter" variability="fixed" description="initial rate of change of body.y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="body.phi" valueReference="71" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.phi_rate_start" valueReference="71" causality="parameter" variability="fixed" description="initial rate of change of body.phi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="body.psi" valueReference="72" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.psi_rate_start" valueReference="72" causality="parameter" variability="fixed" description="initial rate of change of body.psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="f1.y" valueReference="73" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="f1.y_rate_start" valueReference="73" causality="parameter" variability="fixed" description="initial rate of change of f1.y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="f1.phi" valueReference="74" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+    <ScalarVariable name="f1.phi_rate_start" valueReference="74" causality="parameter" variability="fixed" description="initial rate of change of f1.phi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="f1.psi" valueReference="75" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="f1.psi_rate_start" valueReference="75" causality="parameter" variability="fixed" description="initial rate of change of f1.psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="f2.y" valueReference="76" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="f2.y_rate_start" valueReference="76" causality="parameter" variability="fixed" description="initial rate of change of f2.y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="f2.phi" valueReference="77" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+    <ScalarVariable name="f2.phi_rate_start" valueReference="77" causality="parameter" variability="fixed" description="initial rate of change of f2.phi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="f2.psi" valueReference="78" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="f2.psi_rate_start" valueReference="78" causality="parameter" variability="fixed" description="initial rate of change of f2.psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="wheelset[1].y_rate" valueReference="79" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[1].y" valueReference="79" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="wheelset[1].psi_rate" valueReference="80" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[1].psi" valueReference="80" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="wheelset[2].y_rate" valueReference="81" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[2].y" valueReference="81" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="wheelset[2].psi_rate" valueReference="82" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[2].psi" valueReference="82" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="wheelset[3].y_rate" valueReference="83" causality="output" variability="continuous" description="rate of change of wheelset[3].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[3].y" valueReference="83" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="wheelset[3].psi_rate" valueReference="84" causality="output" variability="continuous" description="rate of change of wheelset[3].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[3].psi" valueReference="84" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="wheelset[4].y_rate" valueReference="85" causality="output" variability="continuous" description="rate of change of wheelset[4].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[4].y" valueReference="85" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="wheelset[4].psi_rate" valueReference="86" causality="output" variability="continuous" description="rate of change of wheelset[4].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[4].psi" valueReference="86" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="body.y_rate" valueReference="87" causality="output" variability="continuous" description="rate of change of body.y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="body.y" valueReference="87" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="body.phi_rate" valueReference="88" causality="output" variability="continuous" description="rate of change of body.phi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="body.phi" valueReference="88" causality="output" variability="continuous" description="roll angle">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="body.psi_rate" valueReference="89" causality="output" variability="continuous" description="rate of change of body.psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="body.psi" valueReference="89" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="f1.y_rate" valueReference="90" causality="output" variability="continuous" description="rate of change of f1.y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="f1.y" valueReference="90" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="f1.phi_rate" valueReference="91" causality="output" variability="continuous" description="rate of change of f1.phi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="f1.phi" valueReference="91" causality="output" variability="continuous" description="roll angle">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="f1.psi_rate" valueReference="92" causality="output" variability="continuous" description="rate of change of f1.psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="f1.psi" valueReference="92" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="f2.y_rate" valueReference="93" causality="output" variability="continuous" description="rate of change of f2.y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="f2.y" valueReference="93" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="f2.phi_rate" valueReference="94" causality="output" variability="continuous" description="rate of change of f2.phi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="f2.phi" valueReference="94" causality="output" variability="continuous" description="roll angle">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="f2.psi_rate" valueReference="95" causality="output" variability="continuous" description="rate of change of f2.psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="f2.psi" valueReference="95" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="wheelset[1].ay" valueReference="96" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[1].y_rate" valueReference="96" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="wheelset[2].ay" valueReference="97" causality="output" variability="continuous" description="lateral acceleration of wheelset[2].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[1].psi_rate" valueReference="97" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="wheelset[3].ay" valueReference="98" causality="output" variability="continuous" description="lateral acceleration of wheelset[3].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[2].y_rate" valueReference="98" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="wheelset[4].ay" valueReference="99" causality="output" variability="continuous" description="lateral acceleration of wheelset[4].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[2].psi_rate" valueReference="99" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="body.ay" valueReference="100" causality="output" variability="continuous" description="lateral acceleration of body.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[3].y_rate" valueReference="100" causality="output" variability="continuous" description="rate of change of wheelset[3].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="f1.ay" valueReference="101" causality="output" variability="continuous" description="lateral acceleration of f1.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[3].psi_rate" valueReference="101" causality="output" variability="continuous" description="rate of change of wheelset[3].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="f2.ay" valueReference="102" causality="output" variability="continuous" description="lateral acceleration of f2.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[4].y_rate" valueReference="102" causality="output" variability="continuous" description="rate of change of wheelset[4].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="wheelset[1].left.Fx" valueReference="103" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[4].psi_rate" valueReference="103" causality="output" variability="continuous" description="rate of change of wheelset[4].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="wheelset[1].left.Fy" valueReference="104" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="body.y_rate" valueReference="104" causality="output" variability="continuous" description="rate of change of body.y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="wheelset[1].right.Fx" valueReference="105" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="body.phi_rate" valueReference="105" causality="output" variability="continuous" description="rate of change of body.phi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="wheelset[1].right.Fy" valueReference="106" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="body.psi_rate" valueReference="106" causality="output" variability="continuous" description="rate of change of body.psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="wheelset[2].left.Fx" valueReference="107" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="f1.y_rate" valueReference="107" causality="output" variability="continuous" description="rate of change of f1.y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="wheelset[2].left.Fy" valueReference="108" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="f1.phi_rate" valueReference="108" causality="output" variability="continuous" description="rate of change of f1.phi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="wheelset[2].right.Fx" valueReference="109" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="f1.psi_rate" valueReference="109" causality="output" variability="continuous" description="rate of change of f1.psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="wheelset[2].right.Fy" valueReference="110" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="f2.y_rate" valueReference="110" causality="output" variability="continuous" description="rate of change of f2.y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="wheelset[3].left.Fx" valueReference="111" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="f2.phi_rate" valueReference="111" causality="output" variability="continuous" description="rate of change of f2.phi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="wheelset[3].left.Fy" valueReference="112" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="f2.psi_rate" valueReference="112" causality="output" variability="continuous" description="rate of change of f2.psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="wheelset[3].right.Fx" valueReference="113" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[1].ay" valueReference="113" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="wheelset[3].right.Fy" valueReference="114" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[2].ay" valueReference="114" causality="output" variability="continuous" description="lateral acceleration of wheelset[2].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="wheelset[4].left.Fx" valueReference="115" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[3].ay" valueReference="115" causality="output" variability="continuous" description="lateral acceleration of wheelset[3].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="wheelset[4].left.Fy" valueReference="116" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[4].ay" valueReference="116" causality="output" variability="continuous" description="lateral acceleration of wheelset[4].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="wheelset[4].right.Fx" valueReference="117" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="body.ay" valueReference="117" causality="output" variability="continuous" description="lateral acceleration of body.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="wheelset[4].right.Fy" valueReference="118" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="f1.ay" valueReference="118" causality="output" variability="continuous" description="lateral acceleration of f1.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="stability.margin" valueReference="119" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
-      <Real unit="1/s"/>
+    <ScalarVariable name="f2.ay" valueReference="119" causality="output" variability="continuous" description="lateral acceleration of f2.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="stability.frequency" valueReference="120" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
+    <ScalarVariable name="wheelset[1].left.Fx" valueReference="120" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="wheelset[1].left.Fy" valueReference="121" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="wheelset[1].right.Fx" valueReference="122" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="wheelset[1].right.Fy" valueReference="123" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="wheelset[2].left.Fx" valueReference="124" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="wheelset[2].left.Fy" valueReference="125" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="wheelset[2].right.Fx" valueReference="126" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="wheelset[2].right.Fy" valueReference="127" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="wheelset[3].left.Fx" valueReference="128" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="wheelset[3].left.Fy" valueReference="129" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="wheelset[3].right.Fx" valueReference="130" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="wheelset[3].right.Fy" valueReference="131" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="wheelset[4].left.Fx" valueReference="132" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="wheelset[4].left.Fy" valueReference="133" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="wheelset[4].right.Fx" valueReference="134" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="wheelset[4].right.Fy" valueReference="135" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="stability.margin" valueReference="136" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="stability.frequency" valueReference="137" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
@@ -582,50 +633,50 @@
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="98" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="99" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="100" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="101" dependencies="3 4" dependenciesKind="dependent dependent"/>
-      <Unknown index="102" dependencies="3 4" dependenciesKind="dependent dependent"/>
-      <Unknown index="103" dependencies="3 4" dependenciesKind="dependent dependent"/>
-      <Unknown index="104" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="105" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="106" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="107" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="108" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="109" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="110" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="111" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="112" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="113" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="114" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="115" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="116" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="117" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="118" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="119" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="120" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="121" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="3 4" dependenciesKind="dependent dependent"/>
+      <Unknown index="119" dependencies="3 4" dependenciesKind="dependent dependent"/>
+      <Unknown index="120" dependencies="3 4" dependenciesKind="dependent dependent"/>
+      <Unknown index="121" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="122" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="123" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="124" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="125" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="126" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="127" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="128" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="129" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="130" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="131" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="132" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="133" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="134" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="135" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="136" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="137" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="138" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
@@ -668,6 +719,23 @@
       <Unknown index="119"/>
       <Unknown index="120"/>
       <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

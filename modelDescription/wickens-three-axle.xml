@@ -270,161 +270,188 @@
       <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="wheelset[1].y" valueReference="52" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[1].y_rate_start" valueReference="52" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="wheelset[1].psi" valueReference="53" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[1].psi_rate_start" valueReference="53" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="wheelset[2].y" valueReference="54" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[2].y_rate_start" valueReference="54" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="wheelset[2].psi" valueReference="55" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[2].psi_rate_start" valueReference="55" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="wheelset[3].y" valueReference="56" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[3].y_rate_start" valueReference="56" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="wheelset[3].psi" valueReference="57" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[3].psi_rate_start" valueReference="57" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="body.y" valueReference="58" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="body.y_rate_start" valueReference="58" causality="parameter" variability="fixed" description="initial rate of change of body.y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="body.phi" valueReference="59" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.phi_rate_start" valueReference="59" causality="parameter" variability="fixed" description="initial rate of change of body.phi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="body.psi" valueReference="60" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.psi_rate_start" valueReference="60" causality="parameter" variability="fixed" description="initial rate of change of body.psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="wheelset[1].y_rate" valueReference="61" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[1].y" valueReference="61" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="wheelset[1].psi_rate" valueReference="62" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[1].psi" valueReference="62" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="wheelset[2].y_rate" valueReference="63" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[2].y" valueReference="63" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="wheelset[2].psi_rate" valueReference="64" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[2].psi" valueReference="64" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="wheelset[3].y_rate" valueReference="65" causality="output" variability="continuous" description="rate of change of wheelset[3].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[3].y" valueReference="65" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="wheelset[3].psi_rate" valueReference="66" causality="output" variability="continuous" description="rate of change of wheelset[3].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[3].psi" valueReference="66" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="body.y_rate" valueReference="67" causality="output" variability="continuous" description="rate of change of body.y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="body.y" valueReference="67" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="body.phi_rate" valueReference="68" causality="output" variability="continuous" description="rate of change of body.phi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="body.phi" valueReference="68" causality="output" variability="continuous" description="roll angle">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="body.psi_rate" valueReference="69" causality="output" variability="continuous" description="rate of change of body.psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="body.psi" valueReference="69" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="wheelset[1].ay" valueReference="70" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[1].y_rate" valueReference="70" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="wheelset[2].ay" valueReference="71" causality="output" variability="continuous" description="lateral acceleration of wheelset[2].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[1].psi_rate" valueReference="71" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="wheelset[3].ay" valueReference="72" causality="output" variability="continuous" description="lateral acceleration of wheelset[3].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[2].y_rate" valueReference="72" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="body.ay" valueReference="73" causality="output" variability="continuous" description="lateral acceleration of body.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[2].psi_rate" valueReference="73" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="wheelset[1].left.Fx" valueReference="74" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[3].y_rate" valueReference="74" causality="output" variability="continuous" description="rate of change of wheelset[3].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="wheelset[1].left.Fy" valueReference="75" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[3].psi_rate" valueReference="75" causality="output" variability="continuous" description="rate of change of wheelset[3].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="wheelset[1].right.Fx" valueReference="76" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="body.y_rate" valueReference="76" causality="output" variability="continuous" description="rate of change of body.y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="wheelset[1].right.Fy" valueReference="77" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="body.phi_rate" valueReference="77" causality="output" variability="continuous" description="rate of change of body.phi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="wheelset[2].left.Fx" valueReference="78" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="body.psi_rate" valueReference="78" causality="output" variability="continuous" description="rate of change of body.psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="wheelset[2].left.Fy" valueReference="79" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[1].ay" valueReference="79" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="wheelset[2].right.Fx" valueReference="80" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[2].ay" valueReference="80" causality="output" variability="continuous" description="lateral acceleration of wheelset[2].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="wheelset[2].right.Fy" valueReference="81" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[3].ay" valueReference="81" causality="output" variability="continuous" description="lateral acceleration of wheelset[3].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="wheelset[3].left.Fx" valueReference="82" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="body.ay" valueReference="82" causality="output" variability="continuous" description="lateral acceleration of body.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="wheelset[3].left.Fy" valueReference="83" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+    <ScalarVariable name="wheelset[1].left.Fx" valueReference="83" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="wheelset[3].right.Fx" valueReference="84" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+    <ScalarVariable name="wheelset[1].left.Fy" valueReference="84" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="wheelset[3].right.Fy" valueReference="85" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+    <ScalarVariable name="wheelset[1].right.Fx" valueReference="85" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="stability.margin" valueReference="86" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
-      <Real unit="1/s"/>
+    <ScalarVariable name="wheelset[1].right.Fy" valueReference="86" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="stability.frequency" valueReference="87" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
+    <ScalarVariable name="wheelset[2].left.Fx" valueReference="87" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="wheelset[2].left.Fy" valueReference="88" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="wheelset[2].right.Fx" valueReference="89" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="wheelset[2].right.Fy" valueReference="90" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="wheelset[3].left.Fx" valueReference="91" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="wheelset[3].left.Fy" valueReference="92" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="wheelset[3].right.Fx" valueReference="93" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="wheelset[3].right.Fy" valueReference="94" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="stability.margin" valueReference="95" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="stability.frequency" valueReference="96" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
@@ -434,35 +461,35 @@
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="3 4" dependenciesKind="dependent dependent"/>
-      <Unknown index="75" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="76" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="77" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="78" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="79" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="80" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="81" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="82" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="83" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="3 4" dependenciesKind="dependent dependent"/>
       <Unknown index="84" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="85" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="86" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="87" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="88" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="87" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="88" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="89" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="90" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="91" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="92" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="93" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="94" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="95" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="96" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="97" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
@@ -490,6 +517,15 @@
       <Unknown index="86"/>
       <Unknown index="87"/>
       <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -234,123 +234,144 @@
       <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="wheelset[1].y" valueReference="43" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[1].y_rate_start" valueReference="43" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="wheelset[1].psi" valueReference="44" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[1].psi_rate_start" valueReference="44" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="wheelset[2].y" valueReference="45" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[2].y_rate_start" valueReference="45" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="wheelset[2].psi" valueReference="46" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[2].psi_rate_start" valueReference="46" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="body.y" valueReference="47" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="body.y_rate_start" valueReference="47" causality="parameter" variability="fixed" description="initial rate of change of body.y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="body.phi" valueReference="48" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.phi_rate_start" valueReference="48" causality="parameter" variability="fixed" description="initial rate of change of body.phi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="body.psi" valueReference="49" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.psi_rate_start" valueReference="49" causality="parameter" variability="fixed" description="initial rate of change of body.psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="wheelset[1].y_rate" valueReference="50" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[1].y" valueReference="50" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="wheelset[1].psi_rate" valueReference="51" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[1].psi" valueReference="51" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="wheelset[2].y_rate" valueReference="52" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[2].y" valueReference="52" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="wheelset[2].psi_rate" valueReference="53" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[2].psi" valueReference="53" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="body.y_rate" valueReference="54" causality="output" variability="continuous" description="rate of change of body.y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="body.y" valueReference="54" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="body.phi_rate" valueReference="55" causality="output" variability="continuous" description="rate of change of body.phi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="body.phi" valueReference="55" causality="output" variability="continuous" description="roll angle">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="body.psi_rate" valueReference="56" causality="output" variability="continuous" description="rate of change of body.psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="body.psi" valueReference="56" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="wheelset[1].ay" valueReference="57" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[1].y_rate" valueReference="57" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="wheelset[2].ay" valueReference="58" causality="output" variability="continuous" description="lateral acceleration of wheelset[2].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[1].psi_rate" valueReference="58" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="body.ay" valueReference="59" causality="output" variability="continuous" description="lateral acceleration of body.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[2].y_rate" valueReference="59" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="wheelset[1].left.Fx" valueReference="60" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[2].psi_rate" valueReference="60" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="wheelset[1].left.Fy" valueReference="61" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="body.y_rate" valueReference="61" causality="output" variability="continuous" description="rate of change of body.y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="wheelset[1].right.Fx" valueReference="62" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="body.phi_rate" valueReference="62" causality="output" variability="continuous" description="rate of change of body.phi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="wheelset[1].right.Fy" valueReference="63" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="body.psi_rate" valueReference="63" causality="output" variability="continuous" description="rate of change of body.psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="wheelset[2].left.Fx" valueReference="64" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[1].ay" valueReference="64" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="wheelset[2].left.Fy" valueReference="65" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[2].ay" valueReference="65" causality="output" variability="continuous" description="lateral acceleration of wheelset[2].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="wheelset[2].right.Fx" valueReference="66" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="body.ay" valueReference="66" causality="output" variability="continuous" description="lateral acceleration of body.y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="wheelset[2].right.Fy" valueReference="67" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+    <ScalarVariable name="wheelset[1].left.Fx" valueReference="67" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="stability.margin" valueReference="68" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
-      <Real unit="1/s"/>
+    <ScalarVariable name="wheelset[1].left.Fy" valueReference="68" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="stability.frequency" valueReference="69" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
+    <ScalarVariable name="wheelset[1].right.Fx" valueReference="69" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="wheelset[1].right.Fy" valueReference="70" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="wheelset[2].left.Fx" valueReference="71" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="wheelset[2].left.Fy" valueReference="72" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="wheelset[2].right.Fx" valueReference="73" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="wheelset[2].right.Fy" valueReference="74" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="stability.margin" valueReference="75" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="stability.frequency" valueReference="76" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
@@ -358,28 +379,28 @@
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="3 4" dependenciesKind="dependent dependent"/>
-      <Unknown index="61" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="62" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="63" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="64" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="65" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="66" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="67" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="3 4" dependenciesKind="dependent dependent"/>
       <Unknown index="68" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="69" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="70" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="69" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="70" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="71" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="72" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="73" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="74" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="75" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="76" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="77" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
@@ -400,6 +421,13 @@
       <Unknown index="68"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

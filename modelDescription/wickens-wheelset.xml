@@ -158,67 +158,73 @@
       <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="wheelset[1].y" valueReference="24" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+    <ScalarVariable name="wheelset[1].y_rate_start" valueReference="24" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].y">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="wheelset[1].psi" valueReference="25" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheelset[1].psi_rate_start" valueReference="25" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].psi">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="wheelset[1].y_rate" valueReference="26" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelset[1].y" valueReference="26" causality="output" variability="continuous" description="lateral displacement from the track centreline">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="wheelset[1].psi_rate" valueReference="27" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="wheelset[1].psi" valueReference="27" causality="output" variability="continuous" description="yaw angle from the local track tangent">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="wheelset[1].ay" valueReference="28" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheelset[1].y_rate" valueReference="28" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="wheelset[1].left.Fx" valueReference="29" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[1].psi_rate" valueReference="29" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="wheelset[1].left.Fy" valueReference="30" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset[1].ay" valueReference="30" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="wheelset[1].right.Fx" valueReference="31" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+    <ScalarVariable name="wheelset[1].left.Fx" valueReference="31" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="wheelset[1].right.Fy" valueReference="32" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+    <ScalarVariable name="wheelset[1].left.Fy" valueReference="32" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="stability.margin" valueReference="33" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
-      <Real unit="1/s"/>
+    <ScalarVariable name="wheelset[1].right.Fx" valueReference="33" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="stability.frequency" valueReference="34" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
+    <ScalarVariable name="wheelset[1].right.Fy" valueReference="34" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="stability.margin" valueReference="35" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="stability.frequency" valueReference="36" causality="output" variability="continuous" description="frequency of the least-damped eigenvalue at the current speed">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="30" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="31" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="32" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="33" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="34" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="35" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="34" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="35" dependencies="1 2 3" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="36" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
@@ -228,6 +234,8 @@
       <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -458,7 +458,7 @@ fn inspect_shows_the_type_and_a_boolean_has_no_unit() {
     let fmu = dir.join("nl.fmu");
     ok(&railfmu_in(dir, &["export", "wickens-three-axle", "--nonlinear", "-o", fmu.to_str().unwrap()]), "export");
     let text = ok(&railfmu_in(dir, &["inspect", fmu.to_str().unwrap()]), "inspect");
-    assert!(text.contains("ok   variables: all 191 match the table of the embedded vehicle"), "{text}");
+    assert!(text.contains("ok   variables: all 200 match the table of the embedded vehicle"), "{text}");
     // Outputs table: # name type unit start description.
     let out_header = "  #    name";
     let flag = text_row(&text, out_header, "wheelset[2].right.flange");

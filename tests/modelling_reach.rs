@@ -115,6 +115,30 @@ fn negative_stiffness_without_the_flag_is_refused() {
     assert_eq!(back, desc);
 }
 
+/// End to end through the validation every command and the FMU use
+/// (`Description::assemble`, `Simulation::new`): with the flag the vehicle of
+/// net roll stiffness −1e5 N·m/rad is accepted, and released at φ = 1e-4 rad
+/// the undamped tilt body diverges as φ(t) = 1e-4·cosh(s·t), s = sqrt(1e5/2e4)
+/// (hand value at 1 s: 4.7329e-4 rad).
+#[test]
+fn a_declared_negative_stiffness_runs_and_diverges_as_computed_by_hand() {
+    let desc = with_tilt(-6.0e5, true);
+    desc.assemble().unwrap();
+    let mut sim = Simulation::new(desc).unwrap();
+    let start = sim.vr("tilt.phi_start").unwrap();
+    sim.set_real(start, 1e-4).unwrap();
+    sim.setup_experiment(Some(1e-10), 0.0).unwrap();
+    sim.initialize().unwrap();
+    let h = 1e-3;
+    for k in 0..1000 {
+        assert_eq!(sim.do_step(k as f64 * h, h).unwrap(), StepOutcome::Completed);
+    }
+    let phi = sim.get_real(sim.vr("tilt.phi").unwrap()).unwrap();
+    let s = (1e5f64 / I_ROLL).sqrt();
+    let hand = 1e-4 * s.cosh();
+    assert!((phi - hand).abs() < 1e-6 * hand, "φ(1 s) = {phi} vs hand {hand}");
+}
+
 /// Coordinates whose start rates the tests set, with the rates (m/s, rad/s).
 const RATES: [(&str, f64); 3] = [("wheelset[1].y", 0.01), ("wheelset[2].psi", -0.004), ("body.phi", 0.002)];
 

@@ -22,9 +22,10 @@ pub struct Args {
     /// Number of speeds.
     #[arg(long, default_value_t = 100)]
     pub steps: usize,
-    /// Leave out roots with |Re| above this (1/s) in the plot (the fast wheelset subsidences).
-    #[arg(long, default_value_t = 100.0)]
-    pub max_real: f64,
+    /// Leave out roots with |Re| above this (1/s) in the plot (the fast wheelset
+    /// subsidences); only with --plot [default: 100].
+    #[arg(long)]
+    pub max_real: Option<f64>,
     /// Write a plot (complex plane, frequency and real part against speed,
     /// a legend of the modes, V_B marked), .png or .svg.
     #[arg(long)]
@@ -58,13 +59,18 @@ fn labels_at(model: &LinearModel, speeds: &[f64], k: usize, branches: &[Branch])
 
 /// Runs the command.
 pub fn run(args: &Args) -> CliResult {
+    args.vehicle.refuse_nonlinear("root-locus", "`railfmu hunting` reports V_B of the nonlinear model linearised at its central equilibrium")?;
+    if args.max_real.is_some() && args.plot.is_none() {
+        return Err("--max-real: only used in the plot (give --plot FILE)".into());
+    }
+    let max_real = args.max_real.unwrap_or(100.0);
     let (desc, _, model) = args.vehicle.model()?;
     let (v0, v1) = (check_speed("--from", args.from)?, check_speed("--to", args.to)?);
     if v1 <= v0 || args.steps < 2 {
         return Err(format!("--from {v0} --to {v1} --steps {}: need --from < --to (m/s) and --steps >= 2", args.steps).into());
     }
-    if !(args.max_real.is_finite() && args.max_real > 0.0) {
-        return Err(format!("--max-real {}: must be a rate > 0 (1/s)", args.max_real).into());
+    if !(max_real.is_finite() && max_real > 0.0) {
+        return Err(format!("--max-real {max_real}: must be a rate > 0 (1/s)").into());
     }
     if let Some(p) = &args.plot {
         plot::format_of("--plot", p)?;
@@ -101,7 +107,7 @@ pub fn run(args: &Args) -> CliResult {
         }
     }
     if let Some(path) = &args.plot {
-        let figure = figure(&desc.name, &speeds, &branches, &labels, label_k, vb, args.max_real);
+        let figure = figure(&desc.name, &speeds, &branches, &labels, label_k, vb, max_real);
         plot::write_figure(path, &figure)?;
         eprintln!("wrote {}", path.display());
     }

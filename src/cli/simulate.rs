@@ -136,7 +136,8 @@ pub fn run(args: &Args) -> CliResult {
         Ok(())
     };
     record(&mut sim, &mut rows)?;
-    let show = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    // A bar on a terminal only (with the estimate of the time left).
+    let bar = super::progress::Progress::new("simulate", n, "steps", false);
     let mut ended = None;
     for k in 0..n {
         // From the model's own time, as the FMU steps (its sum of steps).
@@ -153,13 +154,12 @@ pub fn run(args: &Args) -> CliResult {
                 break;
             }
         }
-        if show && (k + 1) % (n / 50).max(1) == 0 {
-            eprint!("\rsimulate: {:.0} % (t = {:.3} s)", 100.0 * (k + 1) as f64 / n as f64, sim.time());
+        if (k + 1) % (n / 200).max(1) == 0 {
+            bar.set(k + 1);
+            bar.message(format!("t = {:.3} s", sim.time()));
         }
     }
-    if show {
-        eprintln!();
-    }
+    bar.finish();
     let mut out: Box<dyn Write> = match &args.output {
         Some(p) => Box::new(std::io::BufWriter::new(std::fs::File::create(p).map_err(|e| format!("cannot write {}: {e}", p.display()))?)),
         None => Box::new(std::io::stdout().lock()),

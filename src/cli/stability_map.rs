@@ -28,9 +28,9 @@ pub struct Args {
     /// Map the lowest bifurcation speed V_B instead.
     #[arg(long)]
     pub vb: bool,
-    /// Highest speed searched with --vb, m/s.
-    #[arg(long, default_value_t = 150.0)]
-    pub vmax: f64,
+    /// Highest speed searched with --vb, m/s [default: 150]; only with --vb.
+    #[arg(long)]
+    pub vmax: Option<f64>,
     /// Write a plot (.png or .svg): the margin (with --speed) or V_B in
     /// colour with a colour bar and contour lines.
     #[arg(long)]
@@ -144,6 +144,10 @@ fn finite_range(v: &[f64]) -> (f64, f64) {
 
 /// Runs the command.
 pub fn run(args: &Args) -> CliResult {
+    args.vehicle.refuse_nonlinear("stability-map", "`railfmu hunting` and `railfmu simulate` run the nonlinear model")?;
+    if args.vmax.is_some() && !args.vb {
+        return Err("--vmax: only used with --vb (the highest speed searched for V_B)".into());
+    }
     let base = args.vehicle.load()?;
     let (ax, ay) = (parse_axis("--x", &args.x)?, parse_axis("--y", &args.y)?);
     for a in [&ax, &ay] {
@@ -162,7 +166,7 @@ pub fn run(args: &Args) -> CliResult {
         (None, true) => None,
         _ => return Err("give either --speed V or --vb".into()),
     };
-    let vmax = check_speed("--vmax", args.vmax)?;
+    let vmax = check_speed("--vmax", args.vmax.unwrap_or(150.0))?;
     if let Some(p) = &args.plot {
         plot::format_of("--plot", p)?;
     }
@@ -229,7 +233,7 @@ fn print_json(name: &str, g: &Grid, contours: &[plot::Contour]) -> CliResult {
         })
         .collect();
     let mut out = serde_json::json!({"vehicle": name, "x": {"name": g.x.name, "values": g.x.values},
-        "y": {"name": g.y.name, "values": g.y.values}, "speed": g.speed, "vmax": g.vmax,
+        "y": {"name": g.y.name, "values": g.y.values}, "speed": g.speed, "vmax": g.speed.is_none().then_some(g.vmax),
         "quantity": if g.speed.is_some() { "class" } else { "vb" }, "grid": grid, "contours": lines});
     if g.speed.is_some() {
         out["margin"] = serde_json::json!(rows(&|c| serde_json::json!(c.margin)));

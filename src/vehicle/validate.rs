@@ -122,7 +122,9 @@ pub(super) fn body(b: &Body, f: impl Fn(&str) -> String) -> Result<(), VehicleEr
 /// curvature term within ±MAX_LENGTH²).
 fn element(e: &super::ElementSpec, el: &super::Element, params: &super::Params, f: impl Fn(&str) -> String) -> Result<(), VehicleError> {
     use limits::*;
-    in_range(&f("stiffness"), el.stiffness, 0.0, MAX_STIFFNESS, "N/m")?;
+    // A destabilising stiffness (a preload's roll stiffness −W·h) only where the element declares it.
+    let lo = if e.allow_negative { -MAX_STIFFNESS } else { 0.0 };
+    in_range(&f("stiffness"), el.stiffness, lo, MAX_STIFFNESS, "N/m")?;
     in_range(&f("damping"), el.damping, 0.0, MAX_DAMPING, "N.s/m")?;
     if let Some(ks) = el.series_stiffness {
         in_range(&f("series_stiffness"), ks, 0.0, MAX_STIFFNESS, "N/m")?;
