@@ -454,6 +454,8 @@ fn simulate() {
         add("--start", &b, &["--start", "wheelset[2].y_start=0.002"]),
         add("--output", &b, &["--output", "run.csv"]),
         add("--plot", &b, &["--plot", "run.svg"]),
+        add("--ramp", &b, &["--ramp", "5"]),
+        add("--speed-profile", &b, &["--speed-profile", &fixtures().join("speed.csv").to_string_lossy()]),
     ]);
     check("simulate", cases);
 }
@@ -484,6 +486,7 @@ fn fixtures() -> PathBuf {
             "[[section]]\nkind = \"tangent\"\nlength = 5.0\n\n[[section]]\nkind = \"curve\"\nlength = 200.0\nradius = 500.0\n",
         )
         .unwrap();
+        std::fs::write(dir.join("speed.csv"), "time,speed\n0,30\n1,36\n").unwrap();
         let mut lib = std::fs::read(exe().with_file_name("librailfmu.so")).unwrap();
         lib.push(0);
         std::fs::write(dir.join("librailfmu.so"), lib).unwrap();
