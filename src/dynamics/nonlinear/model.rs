@@ -199,10 +199,45 @@ struct Ws {
     patch: Option<ContactPatch>,
 }
 
+/// The non-zero entries of a matrix, row by row: row i's are
+/// `entries[start[i]..start[i + 1]]`, each (column, value), in column order.
+/// Skipping the zero entries of a dot product leaves its result unchanged
+/// bit for bit for finite operands (adding ±0 changes no non-zero sum).
+#[derive(Debug, Clone)]
+struct SparseRows<T> {
+    start: Vec<usize>,
+    entries: Vec<(usize, T)>,
+}
+
+impl<T: Copy> SparseRows<T> {
+    /// The entries `value(i, j)` of an n × m matrix for which `keep` holds.
+    fn new(n: usize, m: usize, value: impl Fn(usize, usize) -> T, keep: impl Fn(&T) -> bool) -> Self {
+        let mut start = Vec::with_capacity(n + 1);
+        let mut entries = Vec::new();
+        start.push(0);
+        for i in 0..n {
+            for j in 0..m {
+                let v = value(i, j);
+                if keep(&v) {
+                    entries.push((j, v));
+                }
+            }
+            start.push(entries.len());
+        }
+        SparseRows { start, entries }
+    }
+
+    fn row(&self, i: usize) -> &[(usize, T)] {
+        &self.entries[self.start[i]..self.start[i + 1]]
+    }
+}
+
 /// A series branch as flat data.
 #[derive(Debug, Clone)]
 struct Branch {
-    row: Vec<f64>,
+    /// The non-zero entries of the branch's row (its extension per unit
+    /// coordinate): (coordinate, value).
+    nz: Vec<(usize, f64)>,
     curvature: f64,
     stiffness: f64,
     damping: f64,
@@ -230,15 +265,15 @@ pub struct NonlinearModel {
     law: CreepLaw,
     shear_modulus: f64,
     e_star: f64,
-    /// A⁻¹, row-major n × n.
-    minv: Vec<f64>,
-    /// E and D, row-major n × n.
-    e: Vec<f64>,
-    d: Vec<f64>,
+    /// A⁻¹ by rows, its non-zero entries only (the mass matrix is block
+    /// diagonal: most of A⁻¹ is zero).
+    minv: SparseRows<f64>,
+    /// E and D by rows, the entries where either is non-zero: (E_ij, D_ij).
+    ed: SparseRows<(f64, f64)>,
     kappa_susp: Vec<f64>,
     lateral_mass: Vec<f64>,
-    /// True for the lateral coordinate of a wheelset.
-    is_wheelset_y: Vec<bool>,
+    /// For the lateral coordinate of a wheelset, that wheelset's index.
+    wheelset_of: Vec<Option<usize>>,
     branches: Vec<Branch>,
     nonlinear_suspension: Vec<NonlinearSuspension>,
     /// Rows of the actuator elements (generalised force rowᵀ·F).
@@ -366,33 +401,24 @@ impl NonlinearModel {
             });
         }
         let minv_m = lin.mass.clone().try_inverse().ok_or_else(|| field("mass", "the inertia matrix is singular"))?;
-        let flat = |m: &nalgebra::DMatrix<f64>| {
-            let mut v = vec![0.0; n * n];
-            for i in 0..n {
-                for j in 0..n {
-                    v[i * n + j] = m[(i, j)];
-                }
-            }
-            v
-        };
-        let mut is_wheelset_y = vec![false; n];
-        for w in &ws {
-            is_wheelset_y[w.iy] = true;
+        let mut wheelset_of = vec![None; n];
+        for (k, w) in ws.iter().enumerate() {
+            wheelset_of[w.iy].get_or_insert(k);
         }
+        let (stiff, damp) = (&lin.susp_stiffness, &lin.susp_damping);
         Ok(NonlinearModel {
             n,
             direction: if asm.direction < 0.0 { -1.0 } else { 1.0 },
-            minv: flat(&minv_m),
-            e: flat(&lin.susp_stiffness),
-            d: flat(&lin.susp_damping),
+            minv: SparseRows::new(n, n, |i, j| minv_m[(i, j)], |v| *v != 0.0),
+            ed: SparseRows::new(n, n, |i, j| (stiff[(i, j)], damp[(i, j)]), |(e, d)| *e != 0.0 || *d != 0.0),
             kappa_susp: lin.kappa_susp.iter().copied().collect(),
             lateral_mass: lin.lateral_mass.iter().copied().collect(),
-            is_wheelset_y,
+            wheelset_of,
             branches: lin
                 .series
                 .iter()
                 .map(|b| Branch {
-                    row: b.row.iter().copied().collect(),
+                    nz: b.row.iter().copied().enumerate().filter(|(_, a)| *a != 0.0).collect(),
                     curvature: b.curvature,
                     stiffness: b.stiffness,
                     damping: b.damping,
@@ -512,8 +538,8 @@ impl NonlinearModel {
         for i in 0..n {
             dx[i] = qd[i];
             let mut s = 0.0;
-            for j in 0..n {
-                s += self.minv[i * n + j] * f[j];
+            for &(j, m) in self.minv.row(i) {
+                s += m * f[j];
             }
             dx[n + i] = s;
         }
@@ -546,11 +572,10 @@ impl NonlinearModel {
         // Suspension: −E q − D q̇ + κ̄·kappa_susp, series branches.
         for i in 0..n {
             let mut s = self.kappa_susp[i] * kbar;
-            for j in 0..n {
-                s -= self.e[i * n + j] * q[j] + self.d[i * n + j] * qd[j];
+            for &(j, (e, d)) in self.ed.row(i) {
+                s -= e * q[j] + d * qd[j];
             }
-            let (kap, cant) = if self.is_wheelset_y[i] {
-                let k = self.ws.iter().position(|w| w.iy == i).unwrap_or(0);
+            let (kap, cant) = if let Some(k) = self.wheelset_of[i] {
                 let wi = input.wheelsets.get(k).copied().unwrap_or_default();
                 (wi.kappa, wi.cant)
             } else {
@@ -561,10 +586,10 @@ impl NonlinearModel {
         }
         let mut du = du;
         for (j, b) in self.branches.iter().enumerate() {
-            let ext: f64 = b.row.iter().zip(q).map(|(a, qq)| a * qq).sum::<f64>() + b.curvature * kbar;
+            let ext: f64 = b.nz.iter().map(|&(i, a)| a * q[i]).sum::<f64>() + b.curvature * kbar;
             let force = b.stiffness * (ext - u[j]);
-            for i in 0..n {
-                f[i] -= b.row[i] * force;
+            for &(i, a) in &b.nz {
+                f[i] -= a * force;
             }
             if let Some(du) = du.as_deref_mut() {
                 du[j] = force / b.damping;
@@ -763,15 +788,21 @@ impl NonlinearModel {
             return if i0 == 0 { [single(rigid), 0.0] } else { [0.0, single(rigid)] };
         }
         let k = |w: &Wheel| w.hertz.map(|h| h.load(1.0, self.e_star).approach).unwrap_or(0.0);
-        let (k0, k1) = (k(rigid), k(other));
+        let k0 = k(rigid);
         let mut out = [0.0; 2];
         out[i0] = single(rigid);
-        if !(k0 > 0.0 && k1 > 0.0) {
+        if !(k0 > 0.0) {
             return out;
         }
         // Approach with the rigid point alone: d = gap0 + k0·N^{2/3}/cos δ0.
         let d_single = rigid.gap + k0 * (out[i0] * out[i0]).cbrt() / rigid.cos;
         if d_single <= other.gap {
+            return out;
+        }
+        // The other point's compliance only when it is reached (a cube root
+        // saved per wheel in the common single-point case).
+        let k1 = k(other);
+        if !(k1 > 0.0) {
             return out;
         }
         let load = |w: &Wheel, kk: f64, d: f64| {
