@@ -147,8 +147,18 @@ fn bench_nonlinear(c: &mut Criterion) {
     });
     g.finish();
 
-    // B1 through the FMU.
-    let fmu = Fmu::with_resource("coach-nl", Some(&desc.to_toml()), desc.clone());
+    // B1 through the FMU, which carries its contact tables in resources/ as
+    // the export writes them (no table build at instantiation).
+    let (bundled, files) = railfmu::export::bundle_tables(&desc, std::path::Path::new(env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let mut fmu = Fmu::with_resource("coach-nl", Some(&bundled.to_toml()), bundled.clone());
+    // The host's variable look-up builds a Simulation in this process: from
+    // the profiles (the GUID stays the bundled description's).
+    fmu.desc = desc.clone();
+    for (name, bytes) in &files {
+        let path = fmu.dir.join(name);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, bytes).unwrap();
+    }
     let y0 = fmu.vr("track.y0");
     let out = fmu.vr("wheelset[1].y");
     let track = irregularity();
@@ -173,7 +183,7 @@ fn bench_nonlinear(c: &mut Criterion) {
     let y = steps(&r);
     let (init, wall) = ((t1 - t0).as_secs_f64(), t1.elapsed().as_secs_f64());
     eprintln!(
-        "B1 one run: instantiation to end of initialisation {init:.3} s (the contact table), then 10 s simulated in {wall:.3} s wall: real-time factor {:.0} ({:.0} with instantiation); wheelset[1].y(10 s) = {:.3e} m",
+        "B1 one run: instantiation to end of initialisation {init:.3} s (contact tables read from resources/), then 10 s simulated in {wall:.3} s wall: real-time factor {:.0} ({:.0} with instantiation); wheelset[1].y(10 s) = {:.3e} m",
         10.0 / wall,
         10.0 / (wall + init),
         y[0]
@@ -181,7 +191,7 @@ fn bench_nonlinear(c: &mut Criterion) {
     drop(r);
     let mut g = c.benchmark_group("B1 nonlinear coach");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
-    g.bench_function("instantiate + initialise (contact table from the profiles)", |b| b.iter(|| black_box(start())));
+    g.bench_function("instantiate + initialise (contact tables from resources/)", |b| b.iter(|| black_box(start())));
     g.bench_function("10 s simulated, 1 ms steps, tol 1e-6, 50 m/s, ERRI-low irregularity", |b| {
         b.iter_batched(start, |r| black_box(steps(&r)), criterion::BatchSize::PerIteration)
     });
