@@ -15,6 +15,7 @@
 //! right-hand side at 100 of those states (all digits, `{:e}`), for a
 //! before/after comparison of the right-hand side (`scripts/` is not
 //! needed: `paste` and awk compare two dumps).
+//! `RAILFMU_PROBE_COMM` sets the communication step (s, default 1e-3).
 //! `RAILFMU_PROBE_ONLY=counts` skips criterion; `RAILFMU_PROBE_TOL` sets the
 //! tolerance (default 1e-6).
 
@@ -65,24 +66,30 @@ fn probe(c: &mut Criterion) {
     let track = irregularity();
     let dump = std::env::var("RAILFMU_PROBE_DUMP").ok();
     let mut states: Vec<(f64, Vec<f64>)> = Vec::new();
+    // Communication step: 1 ms unless RAILFMU_PROBE_COMM (s) says otherwise
+    // (a longer one shows what landing on the points costs).
+    let comm: f64 = std::env::var("RAILFMU_PROBE_COMM").ok().and_then(|v| v.parse().ok()).unwrap_or(H);
+    let n_comm = (10.0 / comm).round() as usize;
+    let every = ((0.01 / comm).round() as usize).max(1);
     let steps0 = sim.integrator_steps();
     let (w0, c0) = (Instant::now(), cpu_time());
-    for k in 0..10_000 {
-        let t = k as f64 * H;
+    for k in 0..n_comm {
+        let t = k as f64 * comm;
         sim.set_real(y0, track.eval(50.0 * t).0).unwrap();
-        assert_eq!(sim.do_step(t, H).unwrap(), StepOutcome::Completed, "step {k}");
-        if (k + 1) % 10 == 0 {
-            states.push((t + H, sim.state().x.clone()));
+        assert_eq!(sim.do_step(t, comm).unwrap(), StepOutcome::Completed, "step {k}");
+        if (k + 1) % every == 0 {
+            states.push((t + comm, sim.state().x.clone()));
         }
     }
     let (wall, cpu) = (w0.elapsed().as_secs_f64(), cpu_time() - c0);
+    // Per millisecond simulated (= per communication step at 1 ms).
     let steps = (sim.integrator_steps() - steps0) as f64 / 10_000.0;
     let y = sim.get_real(out).unwrap();
     eprintln!(
         "probe B1 (Simulation, tol {tol:e}): new + initialise {init:.3} s; 10 s stepped in {wall:.3} s wall, {cpu:.2} s CPU (RTF {:.1} CPU); \
-         {steps:.3} integrator steps per 1 ms step (≈ {:.1} right-hand sides); wheelset[1].y(10 s) = {y:e} m",
+         {steps:.3} integrator steps per ms simulated, communication step {comm} s (≈ {:.1} right-hand sides per ms); wheelset[1].y(10 s) = {y:e} m",
         10.0 / cpu,
-        6.0 * steps + 1.0
+        6.0 * steps + 1e-3 / comm
     );
 
     let asm = railfmu::vehicle::Assembly::new(&desc).unwrap();
@@ -122,6 +129,30 @@ fn probe(c: &mut Criterion) {
                 model.rhs(black_box(x), &inputs, &mut dx);
             }
             black_box(dx[0])
+        })
+    });
+    // What `simulate` spends formatting: 1000 rows of 193 numbers (its
+    // column count for this coach), taken from the run's states.
+    let rows: Vec<Vec<f64>> =
+        states.iter().map(|(t, x)| std::iter::once(*t).chain(x.iter().cycle().copied().take(192)).collect()).collect();
+    let rows = &rows[..1000.min(rows.len())];
+    g.bench_function("csv 1000 rows x 193, format! + join per row (simulate today)", |b| {
+        b.iter(|| {
+            let mut out = Vec::with_capacity(4 << 20);
+            for r in rows {
+                writeln!(out, "{}", r.iter().map(|v| format!("{v:e}")).collect::<Vec<_>>().join(",")).unwrap();
+            }
+            black_box(out.len())
+        })
+    });
+    g.bench_function("csv 1000 rows x 193, simulation::csv::RowWriter", |b| {
+        let mut w = railfmu::simulation::csv::RowWriter::default();
+        b.iter(|| {
+            let mut out = Vec::with_capacity(4 << 20);
+            for r in rows {
+                w.write(&mut out, r).unwrap();
+            }
+            black_box(out.len())
         })
     });
     g.finish();

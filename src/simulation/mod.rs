@@ -14,6 +14,7 @@
 //! assert!(y.abs() < 0.002);
 //! ```
 
+pub mod csv;
 mod state;
 pub mod variables;
 
