@@ -889,7 +889,9 @@ impl NonlinearModel {
                 // of the axle's vertical plane, on the wheel circle of radius r.
                 let sp = d * sigma;
                 // sin θ = lead/r, bounded so that P stays on the wheel's lower half.
-                let s_lead = if wh.hertz.is_some() { (sp * wh.delta.tan() * tan_psi).clamp(-0.9, 0.9) } else { 0.0 };
+                // tan δ from the point's sin and cos (computed with the
+                // table's points; equal to tan to the last digits).
+                let s_lead = if wh.hertz.is_some() { (sp * (wh.sin / wh.cos) * tan_psi).clamp(-0.9, 0.9) } else { 0.0 };
                 let (lead, h) = (wh.r * s_lead, wh.r * (1.0 - s_lead * s_lead).sqrt());
                 let xi_x = if w.independent { 0.0 } else { (v - omega * h * cos_psi - psit * (sp * wh.l * cos_psi + lead * sin_psi)) / v };
                 let xi_y = (d * yd - omega * h * sin_psi + psit * (lead * cos_psi - sp * wh.l * sin_psi)) / (v * wh.cos);
