@@ -166,8 +166,10 @@ pub fn run(args: &Args) -> CliResult {
     };
     let header: Vec<&str> = ["time", "s", "V"].into_iter().chain(outputs.iter().map(|(n, _)| n.as_str())).collect();
     writeln!(out, "{}", header.join(","))?;
+    // The same `{:e}` text as formatting each number, through one reused buffer.
+    let mut row = railfmu::simulation::csv::RowWriter::default();
     for r in &rows {
-        writeln!(out, "{}", r.iter().map(|v| format!("{v:e}")).collect::<Vec<_>>().join(","))?;
+        row.write(&mut out, r)?;
     }
     out.flush()?;
     if let Some(p) = &args.plot {
