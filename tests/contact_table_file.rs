@@ -501,7 +501,11 @@ fn size_limits_name_the_limit_and_the_value() {
     let m = table_file::read_path(&path).unwrap_err().to_string();
     assert_names(
         &m,
-        &[path.to_str().unwrap(), &format!("{} bytes", table_file::MAX_FILE_BYTES + 1), &format!("MAX_FILE_BYTES = {}", table_file::MAX_FILE_BYTES)],
+        &[
+            path.to_str().unwrap(),
+            &format!("{} bytes", table_file::MAX_FILE_BYTES + 1),
+            &format!("MAX_FILE_BYTES = {}", table_file::MAX_FILE_BYTES),
+        ],
     );
 }
 

@@ -2,8 +2,6 @@
 //! file already inclined 1:40): the table's tread and flange-side points and
 //! the nonlinear model's sharing of the wheel load between them.
 
-use std::path::Path;
-
 use railfmu::contact::table::Side;
 use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput, WheelsetOutput};
 use railfmu::vehicle::{self, Assembly, ContactSpec};

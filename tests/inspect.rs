@@ -462,7 +462,7 @@ fn inspect_shows_the_type_and_a_boolean_has_no_unit() {
     // Outputs table: # name type unit start description.
     let out_header = "  #    name";
     let flag = text_row(&text, out_header, "wheelset[2].right.flange");
-    assert_eq!(&flag[..5], ["149", "wheelset[2].right.flange", "Boolean", "", ""], "{flag:?}");
+    assert_eq!(&flag[..5], ["158", "wheelset[2].right.flange", "Boolean", "", ""], "{flag:?}");
     assert!(flag[5].starts_with("true while the wheel is in flange contact"), "{flag:?}");
     let yq = text_row(&text, out_header, "wheelset[2].right.YQ");
     assert_eq!(&yq[2..5], ["Real", "1", ""], "{yq:?}");

@@ -2,8 +2,6 @@
 //! kinematics of a yawed, spinning rigid wheelset, and the flange contact
 //! point leads the axle (profiles).
 
-use std::path::Path;
-
 use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput, WheelsetOutput};
 use railfmu::vehicle::{self, Assembly, ContactSpec};
 

@@ -363,7 +363,16 @@ fn plot_diagram(
     for (i, b) in d.living() {
         let mut alive: Vec<(f64, f64)> = b.runs().into_iter().filter(|c| c.outcome.alive()).map(|c| (c.speed, largest(c))).collect();
         alive.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let label = format!("start {} ({}): {}", i + 1, b.start.name(), bodies(d, b, opts.hunting_share).join(", "));
+        // The starts that joined this branch on the way down (directly or through another).
+        let root = |mut j: usize| {
+            while let Some(k) = d.branches[j].duplicate_of {
+                j = k;
+            }
+            j
+        };
+        let joined: Vec<String> = (0..d.branches.len()).filter(|&j| j != i && root(j) == i).map(|j| (j + 1).to_string()).collect();
+        let with = if joined.is_empty() { String::new() } else { format!(" + starts {}", joined.join(", ")) };
+        let label = format!("start {} ({}){with}: {}", i + 1, b.start.name(), bodies(d, b, opts.hunting_share).join(", "));
         series.push(Series { name: label, points: alive.clone(), markers: false });
         series.push(Series { name: String::new(), points: alive, markers: true });
     }
@@ -394,5 +403,13 @@ fn plot_diagram(
         y_label: "largest lateral amplitude (mm)".into(),
         series,
     };
-    plot::write(path, &[chart])
+    // The legend beside the chart: the branch labels (the bodies that hunt) are long.
+    plot::write_figure(
+        path,
+        &plot::Figure {
+            charts: vec![plot::LineChart::from(&chart)],
+            legend: plot::Legend::Side,
+            legend_title: "branches: the bodies that hunt".into(),
+        },
+    )
 }

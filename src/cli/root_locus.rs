@@ -59,7 +59,8 @@ fn labels_at(model: &LinearModel, speeds: &[f64], k: usize, branches: &[Branch])
 
 /// Runs the command.
 pub fn run(args: &Args) -> CliResult {
-    args.vehicle.refuse_nonlinear("root-locus", "`railfmu hunting` reports V_B of the nonlinear model linearised at its central equilibrium")?;
+    args.vehicle
+        .refuse_nonlinear("root-locus", "`railfmu hunting` reports V_B of the nonlinear model linearised at its central equilibrium")?;
     if args.max_real.is_some() && args.plot.is_none() {
         return Err("--max-real: only used in the plot (give --plot FILE)".into());
     }
