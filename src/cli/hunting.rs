@@ -370,9 +370,11 @@ fn plot_diagram(
             }
             j
         };
-        let joined: Vec<String> = (0..d.branches.len()).filter(|&j| j != i && root(j) == i).map(|j| (j + 1).to_string()).collect();
-        let with = if joined.is_empty() { String::new() } else { format!(" + starts {}", joined.join(", ")) };
-        let label = format!("start {} ({}){with}: {}", i + 1, b.start.name(), bodies(d, b, opts.hunting_share).join(", "));
+        let joined = (0..d.branches.len()).filter(|&j| j != i && root(j) == i).count();
+        let with = if joined == 0 { String::new() } else { format!(" +{joined}") };
+        // The watched coordinates are the lateral ones: name the bodies.
+        let who: Vec<String> = bodies(d, b, opts.hunting_share).iter().map(|n| n.trim_end_matches(".y").to_string()).collect();
+        let label = format!("start {} ({}){with}: {}", i + 1, b.start.name(), who.join(" "));
         series.push(Series { name: label, points: alive.clone(), markers: false });
         series.push(Series { name: String::new(), points: alive, markers: true });
     }
@@ -409,7 +411,7 @@ fn plot_diagram(
         &plot::Figure {
             charts: vec![plot::LineChart::from(&chart)],
             legend: plot::Legend::Side,
-            legend_title: "branches: the bodies that hunt".into(),
+            legend_title: "branches (+N: starts that join it): bodies that hunt".into(),
         },
     )
 }
