@@ -4,5 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+# Formatting as rustfmt.toml sets it (a diff here names the file to format).
+cargo fmt --check
 cargo test --release --locked
 .venv/bin/python -m pytest -q tests/python
