@@ -6,6 +6,9 @@
 #[path = "data_common/mod.rs"]
 mod data_common;
 
+#[path = "fit_common/mod.rs"]
+mod fit_common;
+use fit_common::fit_decay;
 use std::path::Path;
 
 use nalgebra::DMatrix;
@@ -69,30 +72,6 @@ fn equilibrium(m: &NonlinearModel, x: &mut [f64], inp: &Inputs) {
             break;
         }
     }
-}
-
-/// Decay rate σ and angular frequency ω of a sampled damped oscillation
-/// (the zero-crossing / log-peak fit of tests/free_response.rs).
-fn fit_decay(t: &[f64], y: &[f64]) -> (f64, f64) {
-    let mut zeros = Vec::new();
-    let mut peaks = Vec::new();
-    for i in 1..y.len() - 1 {
-        if y[i - 1] < 0.0 && y[i] >= 0.0 {
-            zeros.push(t[i - 1] + (t[i] - t[i - 1]) * (-y[i - 1]) / (y[i] - y[i - 1]));
-        }
-        let (a, b, c) = (y[i - 1].abs(), y[i].abs(), y[i + 1].abs());
-        if b > a && b >= c {
-            let d = (a - c) / (2.0 * (a - 2.0 * b + c));
-            let h = t[i] - t[i - 1];
-            peaks.push((t[i] + d * h, b - 0.25 * (a - c) * d));
-        }
-    }
-    let period = (zeros[zeros.len() - 1] - zeros[0]) / (zeros.len() - 1) as f64;
-    let n = peaks.len() as f64;
-    let (st, sl) = peaks.iter().fold((0.0, 0.0), |(a, b), (tt, p)| (a + tt, b + p.ln()));
-    let (mt, ml) = (st / n, sl / n);
-    let (num, den) = peaks.iter().fold((0.0, 0.0), |(a, b), (tt, p)| (a + (tt - mt) * (p.ln() - ml), b + (tt - mt).powi(2)));
-    (num / den, 2.0 * std::f64::consts::PI / period)
 }
 
 fn three_axle_soft() -> Description {
