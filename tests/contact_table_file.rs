@@ -709,8 +709,11 @@ fn source_fingerprint_is_read_without_the_rows_and_checks_the_profiles() {
 // ---------------------------------------------------------------------------
 // Content fingerprint
 
+/// A named column read from a value.
+type Column<T> = (&'static str, fn(&T) -> f64);
+
 /// The row columns in the order docs/CONTACT.md and the module docs give.
-const ROW_COLUMNS: [(&str, fn(&TableRow) -> f64); 19] = [
+const ROW_COLUMNS: [Column<TableRow>; 19] = [
     ("y", |r| r.y),
     ("r_left", |r| r.r_left),
     ("r_right", |r| r.r_right),
@@ -733,7 +736,7 @@ const ROW_COLUMNS: [(&str, fn(&TableRow) -> f64); 19] = [
 ];
 
 /// The quantities of a candidate point in the documented order.
-const POINT_QUANTITIES: [(&str, fn(&ContactPoint) -> f64); 8] = [
+const POINT_QUANTITIES: [Column<ContactPoint>; 8] = [
     ("gap", |p| p.gap),
     ("r", |p| p.r),
     ("delta", |p| p.delta),

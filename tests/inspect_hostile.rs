@@ -587,7 +587,9 @@ fn export_replaces_only_regular_files() {
     let device = dir.join("null.fmu");
     let mk = std::process::Command::new("mknod").arg(&device).args(["c", "1", "3"]).output().unwrap();
     assert!(mk.status.success(), "mknod (this test runs as root, as CI does): {}", String::from_utf8_lossy(&mk.stderr));
-    let kinds: [(&Path, &str, fn(&std::fs::FileType) -> bool); 5] = [
+    /// A path, the kind of file it is, and the test that it still is one.
+    type Kind<'a> = (&'a Path, &'a str, fn(&std::fs::FileType) -> bool);
+    let kinds: [Kind; 5] = [
         (&fifo, "a FIFO (named pipe)", |t| t.is_fifo()),
         (&folder, "a folder", |t| t.is_dir()),
         (&socket, "a socket", |t| t.is_socket()),

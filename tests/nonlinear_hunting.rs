@@ -246,8 +246,7 @@ fn a_growing_motion_is_never_decayed() {
     let stable = linearise::centre_is_stable(&m, v, 0.3);
     assert_eq!(stable, Some(false), "above V_B");
     let watch = Watch::of(&asm);
-    let mut settle = hunting::Settle::default();
-    settle.max_time = 8.0;
+    let settle = hunting::Settle { max_time: 8.0, ..Default::default() };
     for centre_stable in [stable, None] {
         let spec = RunSpec {
             speed: v,

@@ -43,18 +43,33 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 /// n = (0, −σ sin δ, cos δ)). Returned: v·x̂/V, v·ŷ/(V cos δ) (the model's
 /// convention: the normal part of a lateral slip is taken up by the
 /// contact constraint) and ω·n/V.
-fn kinematic_creepages(
+#[derive(Clone, Copy)]
+struct WheelsetMotion {
+    /// Forward speed V (m/s).
     v: f64,
+    /// Lateral velocity ẏ (m/s).
     yd: f64,
+    /// Yaw angle ψ (rad) and its rate ψ̇ (rad/s).
     psi: f64,
     psid: f64,
+    /// Spin speed Ω about the axle (rad/s).
     omega: f64,
+}
+
+/// Where a wheel touches: side σ = ±1, lateral lever l (m), rolling radius
+/// r (m), the lead of the point ahead of the axle (m) and contact angle δ (rad).
+#[derive(Clone, Copy)]
+struct WheelContact {
     sigma: f64,
     l: f64,
     r: f64,
     lead: f64,
     delta: f64,
-) -> (f64, f64, f64) {
+}
+
+fn kinematic_creepages(m: WheelsetMotion, c: WheelContact) -> (f64, f64, f64) {
+    let WheelsetMotion { v, yd, psi, psid, omega } = m;
+    let WheelContact { sigma, l, r, lead, delta } = c;
     let h = (r * r - lead * lead).sqrt();
     let rho = [lead, sigma * l, -h];
     let rot = |t: f64| mul(&rz(psi + psid * t), &ry(omega * t));
@@ -133,9 +148,12 @@ fn creepages_follow_the_rigid_body_kinematics_at_large_yaw() {
             assert!((o.delta - delta).abs() < 1e-12);
             // The linearised geometry takes small angles in δ (cos δ = 1,
             // sin δ = δ) and the nominal radius r0 in the spin.
-            let (kx, ky, _) = kinematic_creepages(v, yd, psi, psid, omega, sigma, l, r, lead, if table { delta } else { 0.0 });
+            let (kx, ky, _) = kinematic_creepages(
+                WheelsetMotion { v, yd, psi, psid, omega },
+                WheelContact { sigma, l, r, lead, delta: if table { delta } else { 0.0 } },
+            );
             let spin_model = if table {
-                kinematic_creepages(v, yd, psi, psid, v / r, sigma, l, r, lead, delta).2
+                kinematic_creepages(WheelsetMotion { v, yd, psi, psid, omega: v / r }, WheelContact { sigma, l, r, lead, delta }).2
             } else {
                 psid / v - sigma * delta * psi.cos() / w.r0
             };

@@ -191,6 +191,7 @@ damping = 5e3
 ///   (internal forces): Σ (Fy_L + Fy_R) − Σ W·ε·y/l = M·(V²κ − g·φ0), the
 ///   creep forces and the normal forces' lateral components carrying the
 ///   uncompensated centrifugal force of the total mass M.
+///
 /// For the three-axle vehicle and a reversed two-axle vehicle of unequal
 /// wheelsets. Tolerances: 1e-6 on the coordinates and the forces against
 /// `curving` (integration tolerance 1e-8; the slowest mode has decayed by

@@ -512,6 +512,7 @@ fn steered_bogie_steers_perfectly_on_a_curve() {
 ///   diverges if kc < fρ(1 − α)/h (§6.9, from eq 10);
 /// - inner wheelset steered (ka = 0, kb very large): the trailing bogie
 ///   diverges if kc < fσ(1 − α)/h.
+///
 /// Checked at ±3 % of each threshold at V = 2 m/s (a real root > 0 below it,
 /// none above).
 #[test]

@@ -119,7 +119,7 @@ mod tests {
         assert!((w.y - expected).abs() < 1e-12, "{} vs {}", w.y, expected);
         assert!(w.psi.abs() < 1e-12);
         assert!(c.perfect_steering);
-        assert_eq!(c.cant_deficiency.abs() < 1e-12, true);
+        assert!(c.cant_deficiency.abs() < 1e-12);
     }
 
     /// The restrained wheelset under cant deficiency: the lateral creep force

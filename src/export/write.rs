@@ -363,7 +363,7 @@ mod tests {
         for p in [&stale, &live, &other] {
             std::fs::write(p, b"x").unwrap();
         }
-        assert_eq!(remove_stale_parts(&d.join("v.fmu")), [stale.clone()]);
+        assert_eq!(remove_stale_parts(&d.join("v.fmu")), std::slice::from_ref(&stale));
         assert!(!stale.exists() && live.exists() && other.exists());
         std::fs::remove_dir_all(d).unwrap();
     }
