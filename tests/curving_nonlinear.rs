@@ -15,7 +15,7 @@ mod data_common;
 
 use cli_common::{ok, railfmu_in};
 use railfmu::dynamics::curving_nonlinear::{self, Curve, CurvingError, Method, Options, SteadyCurving};
-use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput};
+use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, Validity, WheelsetInput};
 use railfmu::dynamics::{LinearModel, eigen};
 use railfmu::simulation::{Simulation, StepOutcome};
 use railfmu::vehicle::{self, Assembly, ContactSpec, Description};
@@ -608,7 +608,7 @@ fn refuses_what_it_cannot_answer() {
     let d = with(vehicle::load("manchester-coach").unwrap(), coned("shen-hedrick-elkins", Some(1.5)));
     let lift = Curve { curvature: 1.0 / 150.0, cant: 0.0, speed: 30.0, mu: 0.3 };
     let e = solve(&d, &lift, &Options::default()).0.unwrap_err();
-    assert!(matches!(e, CurvingError::Invalid { .. }) && e.to_string().contains("wheel lift"), "{e}");
+    assert!(matches!(e, CurvingError::Invalid { reason: Validity::WheelLift { .. }, .. }), "{e}");
     let gentle = Curve { curvature: 1.0 / 1200.0, cant: 0.0, speed: 30.0, mu: 0.3 };
     let no_effort = Options { newton: false, continuation: false, max_settle_time: 0.1, ..Options::default() };
     let e = solve(&d, &gentle, &no_effort).0.unwrap_err();

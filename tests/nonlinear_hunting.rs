@@ -9,9 +9,9 @@
 //! reported speed and dies just below it.
 
 use railfmu::dynamics::LinearModel;
-use railfmu::dynamics::hunting::{self, Diagram, Options, Outcome, PatternKind, RunSpec, Watch};
+use railfmu::dynamics::hunting::{self, Diagram, Options, Outcome, PatternKind, RunSpec, Stop, Watch};
 use railfmu::dynamics::integrate::{Dopri5, Tolerance};
-use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput, linearise};
+use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, Validity, WheelsetInput, linearise};
 use railfmu::dynamics::stability::{self, BifurcationKind};
 use railfmu::vehicle::{self, Assembly, ContactSpec, Description};
 use std::path::Path;
@@ -333,7 +333,9 @@ fn a_derailing_speed_is_reported_and_the_search_goes_on() {
         eprintln!("{} m/s: {:?} {:?}", c.speed, c.outcome, c.reason);
     }
     assert_eq!(b.points[0].outcome, Outcome::Derailed);
-    assert!(b.points[0].reason.as_deref().unwrap().contains("beyond the contact table"), "{:?}", b.points[0].reason);
+    let beyond =
+        matches!(b.points[0].reason, Some(Stop::Invalid { reason: Validity::BeyondTable { offset, ymax, .. }, .. }) if offset > ymax);
+    assert!(beyond, "{:?}", b.points[0].reason);
     assert_eq!(b.points.last().unwrap().speed, 96.0, "the search went on down to --from");
     assert!(b.points.iter().any(|c| c.outcome.alive()), "a cycle below the derailing speed");
     assert!(b.alive_at_low && diagram.alive_below);

@@ -14,7 +14,8 @@ use std::path::Path;
 use nalgebra::DMatrix;
 use railfmu::dynamics::curving::steady_curving;
 use railfmu::dynamics::integrate::{Dopri5, Tolerance};
-use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput, WheelsetOutput};
+use railfmu::dynamics::linear::Side;
+use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, Validity, WheelsetInput, WheelsetOutput};
 use railfmu::dynamics::{LinearModel, eigen};
 use railfmu::vehicle::{self, Assembly, ContactSpec, Description};
 
@@ -532,8 +533,10 @@ fn wheel_lift_is_reported_by_validity() {
         assert!((moment / expected - 1.0).abs() < 1e-3, "roll moment {moment} vs {expected}");
         assert_eq!(verdict.is_err(), lifts, "a = {a}: {verdict:?}");
         if lifts {
-            let msg = verdict.unwrap_err();
-            assert!(msg.contains("wheel lift") && msg.contains("left"), "{msg}");
+            // An inner (left) wheel, with the load `outputs` gives.
+            let lift = verdict.unwrap_err();
+            let inner = matches!(lift, Validity::WheelLift { wheelset, side: Side::Left, load, .. } if load == out[wheelset - 1].left.q && load <= 0.0);
+            assert!(inner, "{lift}");
         }
     }
     let bad = ContactSpec { load_height: Some(-1.0), ..spec("linear", None) };

@@ -11,7 +11,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::path::Path;
 
-use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput, WheelsetOutput};
+use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, Validity, WheelsetInput, WheelsetOutput};
 use railfmu::vehicle::{self, Assembly, ContactSpec};
 
 struct Counting;
@@ -99,7 +99,7 @@ fn rhs_and_outputs_allocate_nothing_and_stay_finite() {
         m.rhs(&x, &inp, &mut dx);
         assert!(dx.iter().all(|v| v.is_finite()), "{name}: NaN input");
         let err = m.validity(&x, &inp).unwrap_err();
-        assert!(err.contains("not finite"), "{err}");
+        assert_eq!(err, Validity::NonFiniteState { index: 0 }, "{err}");
         // Wrong lengths: no panic.
         m.rhs(&x[..3], &inp, &mut dx);
         m.rhs(&x, &inp, &mut dx[..2]);

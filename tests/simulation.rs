@@ -2,7 +2,7 @@
 //! independently from the same matrices.
 
 use railfmu::dynamics::{LinearModel, curving};
-use railfmu::simulation::{SimError, Simulation, StepOutcome};
+use railfmu::simulation::{DIVERGENCE_LIMIT, SimError, Simulation, StepOutcome, Termination};
 use railfmu::vehicle::{self, Assembly};
 
 mod fit_common;
@@ -266,10 +266,15 @@ fn divergence_ends_the_run_with_a_reason() {
             StepOutcome::Completed => {
                 assert!(get(&mut sim, "wheelset[1].y").is_finite());
             }
-            StepOutcome::Terminated(reason) => {
-                assert!(reason.contains("diverged") || reason.contains("non-finite"), "{reason}");
+            StepOutcome::Terminated(Termination::Diverged { variable, value, speed, .. }) => {
+                assert!(variable.ends_with(".y") && value.abs() > DIVERGENCE_LIMIT && speed == 120.0, "{variable} = {value} at {speed}");
                 return;
             }
+            StepOutcome::Terminated(Termination::Unstable { speed, .. }) => {
+                assert_eq!(speed, 120.0);
+                return;
+            }
+            StepOutcome::Terminated(other) => panic!("divergence reported as: {other}"),
         }
     }
     panic!("an unstable vehicle did not diverge");

@@ -1,6 +1,8 @@
 //! The nonlinear model behind the simulation layer (what the FMU runs).
 
-use railfmu::simulation::{Simulation, StepOutcome};
+use railfmu::dynamics::linear::Side;
+use railfmu::dynamics::nonlinear::Validity;
+use railfmu::simulation::{Simulation, StepOutcome, Termination};
 use railfmu::vehicle::{self, Description};
 
 fn nonlinear(law: &str) -> Description {
@@ -104,7 +106,9 @@ fn wheel_lift_terminates_the_simulation() {
         match outcome {
             StepOutcome::Terminated(reason) => {
                 assert!(lifts, "a = {a}: {reason}");
-                assert!(reason.contains("wheel lift") && reason.contains("left wheel"), "{reason}");
+                // The inner (left, curvature > 0 turns towards +y) wheel lifts.
+                let lift = matches!(reason, Termination::Invalid { reason: Validity::WheelLift { side: Side::Left, load, .. }, .. } if load <= 0.0);
+                assert!(lift, "{reason}");
             }
             other => assert!(!lifts, "a = {a}: no wheel lift in 4 s ({other:?})"),
         }

@@ -9,7 +9,7 @@ use super::progress::Progress as Bar;
 use railfmu::dynamics::hunting::{self, Branch, Cycle, Diagram, Options, Outcome, PatternKind, Progress};
 use railfmu::dynamics::nonlinear::{NonlinearModel, linearise};
 use railfmu::dynamics::stability::{self, BifurcationKind};
-use railfmu::vehicle::ModelKind;
+use railfmu::vehicle::{Assembly, ContactSpec, Description, ModelKind};
 use std::path::PathBuf;
 
 /// Arguments of `railfmu hunting`.
@@ -107,35 +107,79 @@ fn options(args: &Args, mu: f64, clearance: f64) -> Result<Options, String> {
     Ok(opts)
 }
 
-/// Runs the command.
+/// Runs the command: the model, the linear references, the search with its
+/// progress lines, the optional ramp cross-check, then the report.
 pub fn run(args: &Args) -> CliResult {
     let desc = args.vehicle.load()?;
-    let contact = match &desc.contact {
-        Some(c) if c.model == ModelKind::Nonlinear => c.clone(),
-        _ => {
-            return Err(format!(
-                "{}: `railfmu hunting` needs the nonlinear model; set `[contact] model = \"nonlinear\"` in the vehicle file or give --nonlinear (now: {})",
-                desc.name,
-                if desc.contact.is_some() { "model = \"linear\"" } else { "no [contact] table" }
-            )
-            .into());
-        }
-    };
+    let contact = nonlinear_contact(&desc)?;
     let asm = desc.assemble()?;
     let model = NonlinearModel::new(&asm, &contact, &args.vehicle.base_dir())?;
     let clearance = model.flangeway_clearance(0);
     let opts = options(args, contact.mu, clearance)?;
+    let refs = linear_references(&asm, &model, &opts);
+    let started = std::time::Instant::now();
+    let diagram = search(&asm, &model, &opts, args.json, started)?;
+    let ramp = match (args.ramp, diagram.critical_branch, diagram.nonlinear_critical_speed) {
+        (Some(rate), Some(b), Some(vnc)) => Some(ramp_check(&model, &diagram, b, vnc, rate, &opts)?),
+        _ => None,
+    };
+    let elapsed = started.elapsed().as_secs_f64();
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&json(&desc.name, &diagram, &opts, &refs, &ramp, elapsed))?);
+    } else {
+        print_text(&desc.name, &diagram, &opts, &refs, &ramp);
+    }
+    if let Some(p) = &args.plot {
+        plot_diagram(p, &desc.name, &diagram, &opts, refs.hopf, clearance, &ramp)?;
+        eprintln!("wrote {}", p.display());
+    }
+    Ok(())
+}
 
-    // V_B of the model in use, and of the vehicle file's linear parameters.
-    let hopf = linearise::hopf_speed(&model, opts.mu, 0.5 * opts.v_low.min(10.0), 2.0 * opts.v_high, 1.0, 0.01);
-    let linear = railfmu::dynamics::LinearModel::new(&asm);
-    let vb_file = stability::critical_speeds(&linear, 2.0 * opts.v_high)
+/// The vehicle's `[contact]` table when it selects the nonlinear model;
+/// otherwise an error saying how to select it.
+fn nonlinear_contact(desc: &Description) -> Result<ContactSpec, String> {
+    match &desc.contact {
+        Some(c) if c.model == ModelKind::Nonlinear => Ok(c.clone()),
+        _ => Err(format!(
+            "{}: `railfmu hunting` needs the nonlinear model; set `[contact] model = \"nonlinear\"` in the vehicle file or give --nonlinear (now: {})",
+            desc.name,
+            if desc.contact.is_some() { "model = \"linear\"" } else { "no [contact] table" }
+        )),
+    }
+}
+
+/// The linear critical speeds the search is reported against.
+struct LinearReferences {
+    /// V_B of the model in use (the nonlinear model linearised at the centre).
+    hopf: Option<linearise::Hopf>,
+    /// V_B of the vehicle file's linear parameters.
+    file: Option<stability::Bifurcation>,
+}
+
+/// Both V_B up to twice `--to`; the first is printed to the standard error.
+fn linear_references(asm: &Assembly, model: &NonlinearModel, opts: &Options) -> LinearReferences {
+    let hopf = linearise::hopf_speed(model, opts.mu, 0.5 * opts.v_low.min(10.0), 2.0 * opts.v_high, 1.0, 0.01);
+    let linear = railfmu::dynamics::LinearModel::new(asm);
+    let file = stability::critical_speeds(&linear, 2.0 * opts.v_high)
         .into_iter()
         .find(|b| b.destabilising && matches!(b.kind, BifurcationKind::Oscillatory));
     match &hopf {
         Some(h) => eprintln!("V_B = {:.2} m/s ({:.3} Hz): the nonlinear model linearised at the centre", h.speed, h.frequency_hz),
         None => eprintln!("the central equilibrium stays stable up to {:.0} m/s", 2.0 * opts.v_high),
     }
+    LinearReferences { hopf, file }
+}
+
+/// The branch search, with a line per run and a progress bar (hidden with
+/// `quiet`) on the standard error.
+fn search(
+    asm: &Assembly,
+    model: &NonlinearModel,
+    opts: &Options,
+    quiet: bool,
+    started: std::time::Instant,
+) -> Result<Diagram, hunting::HuntingError> {
     let starts = opts.patterns.len() * opts.amplitudes.len();
     eprintln!(
         "{starts} starts ({} × amplitudes {} mm) at {:.2} m/s, down to {:.2} m/s",
@@ -144,11 +188,10 @@ pub fn run(args: &Args) -> CliResult {
         opts.v_high,
         opts.v_low
     );
-    let started = std::time::Instant::now();
     // The bar's total: every start at every grid speed (an upper bound for the
     // continuation; the bisections are added as they come).
     let levels = ((opts.v_high - opts.v_low) / opts.step + 1e-9).floor() as usize + 1;
-    let bar = Bar::new("hunting", starts * levels, "runs", args.json);
+    let bar = Bar::new("hunting", starts * levels, "runs", quiet);
     let runs = std::sync::atomic::AtomicUsize::new(0);
     let report = |p: Progress| {
         let Progress::Run { branch, start, cycle: c, refine } = p;
@@ -162,23 +205,15 @@ pub fn run(args: &Args) -> CliResult {
         bar.set(done);
         bar.message(format!("V = {:.2} m/s", c.speed));
     };
-    let diagram = hunting::search(&asm, &model, &opts, &report)?;
+    let diagram = hunting::search(asm, model, opts, &report)?;
     bar.finish();
-    let ramp = match (args.ramp, diagram.critical_branch, diagram.nonlinear_critical_speed) {
-        (Some(rate), Some(b), Some(vnc)) => Some(ramp_check(&model, &diagram, b, vnc, rate, &opts)?),
-        _ => None,
-    };
-    let elapsed = started.elapsed().as_secs_f64();
-    if args.json {
-        println!("{}", serde_json::to_string_pretty(&json(&desc.name, &diagram, &opts, hopf, vb_file.as_ref(), &ramp, elapsed))?);
-    } else {
-        print_text(&desc.name, &diagram, &opts, hopf, vb_file.as_ref(), &ramp);
-    }
-    if let Some(p) = &args.plot {
-        plot_diagram(p, &desc.name, &diagram, &opts, hopf, clearance, &ramp)?;
-        eprintln!("wrote {}", p.display());
-    }
-    Ok(())
+    Ok(diagram)
+}
+
+/// How a run that left the model ended: `derails: t = … s: reason`.
+fn stopped(c: &Cycle) -> String {
+    let reason = c.reason.as_ref().map(|r| r.to_string()).unwrap_or_default();
+    format!("{}: {reason}", c.outcome.describe())
 }
 
 /// One line about a run.
@@ -196,7 +231,7 @@ fn describe(c: &Cycle) -> String {
             )
         }
         Outcome::Decayed => format!("decayed ({:.3} mm, envelope {:+.3} 1/s) after {:.1} s", c.amplitude * 1e3, c.growth_rate, c.time),
-        Outcome::Derailed | Outcome::Failed => format!("{}: {}", c.outcome.describe(), c.reason.as_deref().unwrap_or("")),
+        Outcome::Derailed | Outcome::Failed => stopped(c),
     }
 }
 
@@ -230,21 +265,15 @@ fn bodies(d: &Diagram, b: &Branch, share: f64) -> Vec<String> {
     b.lowest_alive().map(|c| d.watch.hunting(&c.amplitudes, share)).unwrap_or_default()
 }
 
-fn json(
-    name: &str,
-    d: &Diagram,
-    opts: &Options,
-    hopf: Option<linearise::Hopf>,
-    vb_file: Option<&stability::Bifurcation>,
-    ramp: &Option<RampCheck>,
-    elapsed: f64,
-) -> serde_json::Value {
+/// The `--json` report.
+fn json(name: &str, d: &Diagram, opts: &Options, refs: &LinearReferences, ramp: &Option<RampCheck>, elapsed: f64) -> serde_json::Value {
+    let (hopf, vb_file) = (refs.hopf, refs.file.as_ref());
     let run = |c: &Cycle| {
         let amps: serde_json::Map<String, serde_json::Value> =
             d.watch.names.iter().cloned().zip(c.amplitudes.iter().map(|a| serde_json::json!(a))).collect();
         serde_json::json!({"speed": c.speed, "outcome": c.outcome, "amplitude": c.amplitude,
             "observed": d.watch.names.get(c.observed), "frequency_hz": c.frequency_hz, "growth_rate": finite(c.growth_rate),
-            "multiplicity": c.multiplicity, "time": c.time, "reason": c.reason, "amplitudes": amps})
+            "multiplicity": c.multiplicity, "time": c.time, "reason": c.reason.as_ref().map(|r| r.to_string()), "amplitudes": amps})
     };
     let branches: Vec<serde_json::Value> = d
         .branches
@@ -278,14 +307,9 @@ fn finite(v: f64) -> Option<f64> {
     v.is_finite().then_some(v)
 }
 
-fn print_text(
-    name: &str,
-    d: &Diagram,
-    opts: &Options,
-    hopf: Option<linearise::Hopf>,
-    vb_file: Option<&stability::Bifurcation>,
-    ramp: &Option<RampCheck>,
-) {
+/// The text report on the standard output.
+fn print_text(name: &str, d: &Diagram, opts: &Options, refs: &LinearReferences, ramp: &Option<RampCheck>) {
+    let (hopf, vb_file) = (refs.hopf, refs.file.as_ref());
     match hopf {
         Some(h) => println!("{name}: V_B = {:.2} m/s, {:.3} Hz (the nonlinear model linearised at the centre)", h.speed, h.frequency_hz),
         None => println!("{name}: the central equilibrium stays stable up to {:.0} m/s", 2.0 * opts.v_high),
@@ -308,7 +332,7 @@ fn print_text(
         for c in b.runs() {
             let rate = if c.growth_rate.is_finite() { format!("{:+.3}", c.growth_rate) } else { "–".into() };
             let state = match c.outcome {
-                Outcome::Derailed | Outcome::Failed => format!("{}: {}", c.outcome.describe(), c.reason.as_deref().unwrap_or("")),
+                Outcome::Derailed | Outcome::Failed => stopped(c),
                 o => o.describe().to_string(),
             };
             println!("  {:>9.2}  {:>12.3}  {:>9.3}  {:>12}  {state}", c.speed, c.amplitude * 1e3, c.frequency_hz, rate);

@@ -37,6 +37,7 @@
 //! table (g < 0.1) the end row is used (the coefficients are clamped).
 
 use super::error::KalkerError;
+use super::spline::segment;
 
 /// Kalker's dimensionless creep coefficients.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -111,7 +112,7 @@ pub fn coefficients(a: f64, b: f64, nu: f64) -> Result<CreepCoefficients, Kalker
     }
     let x = abscissa(a, b);
     let t = &TABLE;
-    let i = t.partition_point(|r| r.x <= x).clamp(1, t.len() - 1) - 1;
+    let i = segment(t, |r| r.x <= x);
     let (r0, r1) = (&t[i], &t[i + 1]);
     let w = ((x - r0.x) / (r1.x - r0.x)).clamp(0.0, 1.0);
     let at = |k: usize| {
@@ -157,7 +158,7 @@ impl KalkerAtPoisson {
         }
         let x = abscissa(a, b);
         let t = &self.rows;
-        let i = t.partition_point(|r| r.0 <= x).clamp(1, t.len() - 1) - 1;
+        let i = segment(t, |r| r.0 <= x);
         let (r0, r1) = (&t[i], &t[i + 1]);
         let w = ((x - r0.0) / (r1.0 - r0.0)).clamp(0.0, 1.0);
         let at = |k: usize| r0.1[k] + (r1.1[k] - r0.1[k]) * w;

@@ -110,11 +110,18 @@ impl CubicSpline {
     }
 
     fn interval(&self, y: f64) -> usize {
-        let n = self.coef.len();
-        // partition_point: first knot > y; interval index = that − 1, clamped.
-        let p = self.knots.partition_point(|&k| k <= y);
-        p.saturating_sub(1).min(n - 1)
+        segment(&self.knots, |&k| k <= y)
     }
+}
+
+/// The segment of a table sorted by abscissa in which a point lies: the
+/// index i of the rows i, i + 1 with `at_or_below(row i)` and not
+/// `at_or_below(row i + 1)` (for abscissae: x_i ≤ x < x_{i+1}), clamped to
+/// the first segment before the table and to the last beyond it. `rows`
+/// must have at least two entries; `at_or_below` must be true for a prefix
+/// of them (as for [`slice::partition_point`]).
+pub(crate) fn segment<T>(rows: &[T], at_or_below: impl FnMut(&T) -> bool) -> usize {
+    rows.partition_point(at_or_below).clamp(1, rows.len() - 1) - 1
 }
 
 /// Solves a symmetric positive definite pentadiagonal system by LDLᵀ

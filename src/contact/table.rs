@@ -263,10 +263,8 @@ impl ContactTable {
     #[inline]
     pub fn eval(&self, y: f64) -> ContactState {
         let n = self.rows.len();
-        let x = (y - self.y0) / self.step;
+        let Cell { x, xc, i } = self.cell(y, n);
         let in_range = x >= 0.0 && x <= (n - 1) as f64;
-        let xc = if x.is_finite() { x.clamp(0.0, (n - 1) as f64) } else { 0.5 * (n - 1) as f64 };
-        let i = (xc.floor() as usize).min(n - 2);
         let w = if in_range {
             xc - i as f64
         } else if x > 0.0 {
@@ -299,9 +297,7 @@ impl ContactTable {
             };
             return [one(Side::Left), one(Side::Right)];
         }
-        let x = (y - self.y0) / self.step;
-        let xc = if x.is_finite() { x.clamp(0.0, (n - 1) as f64) } else { 0.5 * (n - 1) as f64 };
-        let i = (xc.floor() as usize).min(n - 2);
+        let Cell { xc, i, .. } = self.cell(y, n);
         let w = xc - i as f64;
         let (a, b) = (&self.points[i], &self.points[i + 1]);
         let lp = |p: &ContactPoint, q: &ContactPoint| ContactPoint {
@@ -319,11 +315,30 @@ impl ContactTable {
         [pair(&a[0], &b[0]), pair(&a[1], &b[1])]
     }
 
+    /// Where `y` lies on the table's grid of `n` ≥ 2 rows (the contact
+    /// functions' or the candidate points').
+    #[inline]
+    fn cell(&self, y: f64, n: usize) -> Cell {
+        let x = (y - self.y0) / self.step;
+        let xc = if x.is_finite() { x.clamp(0.0, (n - 1) as f64) } else { 0.5 * (n - 1) as f64 };
+        Cell { x, xc, i: (xc.floor() as usize).min(n - 2) }
+    }
+
     /// The table's ordinates of `r_left − r_right` (m), for quick scans.
     pub fn delta_r(&self, y: f64) -> f64 {
         let s = self.eval(y);
         s.row.r_left - s.row.r_right
     }
+}
+
+/// A position on a table's grid (see `ContactTable::cell`).
+struct Cell {
+    /// The grid coordinate (y − y_first)/step, in rows.
+    x: f64,
+    /// It clamped to the grid; the grid's centre when not finite.
+    xc: f64,
+    /// The first row of the interval holding `xc` (at most n − 2).
+    i: usize,
 }
 
 fn side_of(c: &WheelsetContact, side: Side) -> &WheelContact {

@@ -100,7 +100,7 @@ use super::curving;
 use super::eigen;
 use super::integrate::{Dopri5, IntegrationError, Tolerance};
 use super::linear::{GRAVITY, LinearModel};
-use super::nonlinear::{Inputs, NonlinearModel, WheelOutput, WheelsetInput, WheelsetOutput};
+use super::nonlinear::{Inputs, NonlinearModel, Validity, WheelOutput, WheelsetInput, WheelsetOutput};
 use super::stiff::Rosenbrock23;
 use crate::contact::derailment::prudhomme_limit;
 use crate::vehicle::{Assembly, SolverSpec};
@@ -274,6 +274,27 @@ pub struct SteadyCurving {
     pub wheelsets: Vec<WheelsetSteady>,
 }
 
+/// Where in the solution the model left its validity ([`CurvingError::Invalid`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Stage {
+    /// At the start (the linear estimate, reduced towards zero).
+    Start,
+    /// In the time integration, at this time, s.
+    Integration(f64),
+    /// At the equilibrium found.
+    Equilibrium,
+}
+
+impl std::fmt::Display for Stage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Stage::Start => write!(f, "at the start"),
+            Stage::Integration(t) => write!(f, "at t = {t:.2} s of the time integration"),
+            Stage::Equilibrium => write!(f, "at the equilibrium"),
+        }
+    }
+}
+
 /// Why no equilibrium was returned.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CurvingError {
@@ -290,10 +311,10 @@ pub enum CurvingError {
     /// The model is outside its validity at the start, on the way or at the equilibrium.
     #[error("the nonlinear model left its validity {during}: {reason}")]
     Invalid {
-        /// Where: `at the start`, `at t = … s of the time integration`, `at the equilibrium`.
-        during: String,
+        /// Where: at the start, in the time integration, at the equilibrium.
+        during: Stage,
         /// The model's reason (wheel lift, beyond the contact table …).
-        reason: String,
+        reason: Validity,
     },
     /// Neither Newton nor the time integration converged.
     #[error(
@@ -364,7 +385,7 @@ pub fn steady_curving_from(
     let problem = Problem::new(model, asm, &lin, curve);
     let z0 = problem.unknowns_of(start);
     if let Err(reason) = model.validity(&problem.state_of(&z0), &problem.inputs()) {
-        return Err(CurvingError::Invalid { during: "at the start".into(), reason });
+        return Err(CurvingError::Invalid { during: Stage::Start, reason });
     }
     let mut failures = Vec::new();
     if opts.newton {
@@ -652,7 +673,7 @@ impl<'a> Problem<'a> {
             solver.integrate(&mut rhs, t, t1, &mut x, opts.tolerance)?;
             t = t1;
             if let Err(reason) = self.model.validity(&x, &inputs) {
-                return Err(CurvingError::Invalid { during: format!("at t = {t:.2} s of the time integration"), reason });
+                return Err(CurvingError::Invalid { during: Stage::Integration(t), reason });
             }
             self.model.rhs(&x, &inputs, &mut dx);
             let rates = max_abs(&x[n..2 * n]).max(max_abs(&dx[2 * n..2 * n + self.branch_damping.len()]));
@@ -722,7 +743,7 @@ impl<'a> Problem<'a> {
     fn finish(&self, z: Vec<f64>, method: Method, effort: Effort) -> Result<SteadyCurving, CurvingError> {
         let x = self.state_of(&z);
         if let Err(reason) = self.model.validity(&x, &self.inputs()) {
-            return Err(CurvingError::Invalid { during: "at the equilibrium".into(), reason });
+            return Err(CurvingError::Invalid { during: Stage::Equilibrium, reason });
         }
         let residual = max_abs(&self.residual_at(&x));
         let least = self.least_damped(&x);

@@ -1,6 +1,14 @@
 //! One running vehicle: the state, the inputs, the outputs and their value
 //! references. This is what the FMI layer drives; it is usable on its own.
 //!
+//! This module holds the step loop ([`Simulation::do_step`]: the linear or
+//! the nonlinear model integrated over one communication step, then the
+//! checks that end a run with a [`Termination`]) and the outputs. Beside
+//! it: `variables` (the variable table and value references), `state`
+//! (what changes while running, and its serialised form), `history` (the
+//! track alignment remembered for the trailing wheelsets), `linear_step`
+//! (the linear model's first-order system cached at one speed) and `csv`.
+//!
 //! ```
 //! use railfmu::{simulation::Simulation, vehicle};
 //! let mut sim = Simulation::new(vehicle::load("wickens-three-axle").unwrap()).unwrap();
@@ -15,6 +23,8 @@
 //! ```
 
 pub mod csv;
+mod history;
+mod linear_step;
 mod state;
 pub mod variables;
 
@@ -25,10 +35,12 @@ use crate::contact::derailment::prudhomme_limit;
 use crate::dynamics::LinearModel;
 use crate::dynamics::integrate::{Dopri5, IntegrationError, Tolerance};
 use crate::dynamics::linear::{GRAVITY, Side, WheelsetMotion, linear_wheel_creep};
-use crate::dynamics::nonlinear::{Inputs, NonlinearError, NonlinearModel, WheelsetInput, WheelsetOutput};
+use crate::dynamics::nonlinear::{Inputs, NonlinearError, NonlinearModel, Validity, WheelsetInput, WheelsetOutput};
 use crate::dynamics::stiff::Rosenbrock23;
 use crate::track::Track;
 use crate::vehicle::{Assembly, Description, VehicleError};
+use history::{alignment_near, alignment_with_now};
+use linear_step::LinearStep;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use variables::WheelQuantity;
@@ -98,7 +110,97 @@ pub enum StepOutcome {
     /// The step is complete.
     Completed,
     /// The model left its validity; the simulation cannot go on.
-    Terminated(String),
+    Terminated(Termination),
+}
+
+/// Why a step ended the run. Its `Display` is the message the CLI prints
+/// and the FMU logs; times are the end of the step (or, from the
+/// integrator, the time it reached), s, and speeds m/s.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Termination {
+    /// The linear model's integration gave a non-finite state: the vehicle
+    /// is unstable at this speed.
+    Unstable {
+        /// Time the integrator reached.
+        time: f64,
+        /// Speed.
+        speed: f64,
+    },
+    /// A lateral displacement of the linear model passed
+    /// ±[`DIVERGENCE_LIMIT`].
+    Diverged {
+        /// The coordinate's variable, e.g. `wheelset[1].y`.
+        variable: String,
+        /// Its value, m.
+        value: f64,
+        /// Time.
+        time: f64,
+        /// Speed.
+        speed: f64,
+    },
+    /// The nonlinear model's integration gave a non-finite state.
+    NonFinite {
+        /// Time the integrator reached.
+        time: f64,
+        /// Speed.
+        speed: f64,
+    },
+    /// The nonlinear model's integrator failed otherwise (step size
+    /// underflow, too many steps).
+    Integration(IntegrationError),
+    /// The nonlinear model left its validity at the end of the step.
+    Invalid {
+        /// Time.
+        time: f64,
+        /// The model's reason.
+        reason: Validity,
+    },
+    /// A state component is not finite after an integration that
+    /// succeeded.
+    NonFiniteState {
+        /// Its name: a coordinate's variable, its `_rate`, or an internal state.
+        variable: String,
+        /// Its value.
+        value: f64,
+        /// Time.
+        time: f64,
+        /// Speed.
+        speed: f64,
+    },
+    /// An output is not finite at the end of the step.
+    NonFiniteOutput {
+        /// The output variable.
+        variable: String,
+        /// Its value.
+        value: f64,
+        /// Time.
+        time: f64,
+        /// Speed.
+        speed: f64,
+    },
+}
+
+impl std::fmt::Display for Termination {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Termination::Unstable { time, speed } => {
+                write!(f, "the state became non-finite at t = {time} s: the vehicle is unstable at V = {speed} m/s")
+            }
+            Termination::Diverged { variable, value, time, speed } => write!(
+                f,
+                "{variable} = {value:.4} m exceeds ±{DIVERGENCE_LIMIT} m at t = {time:.6} s: the vehicle diverged at V = {speed} m/s (unstable), outside the linear model's validity"
+            ),
+            Termination::NonFinite { time, speed } => write!(f, "the state became non-finite at t = {time} s (V = {speed} m/s)"),
+            Termination::Integration(e) => write!(f, "integration failed: {e}"),
+            Termination::Invalid { time, reason } => write!(f, "at t = {time:.6} s the model left its validity: {reason}"),
+            Termination::NonFiniteState { variable, value, time, speed } => {
+                write!(f, "the state became non-finite ({variable} = {value}) at t = {time:.6} s (V = {speed} m/s)")
+            }
+            Termination::NonFiniteOutput { variable, value, time, speed } => {
+                write!(f, "the output {variable} became {value} at t = {time:.6} s (V = {speed} m/s)")
+            }
+        }
+    }
 }
 
 /// One vehicle, ready to step.
@@ -203,91 +305,6 @@ struct Work {
     act: Vec<f64>,
 }
 
-/// The linear model's first-order system ẋ = S·x + f at one speed, in the
-/// layout the step reads: the rows n.. of S (the first n rows only copy q̇)
-/// and of the per-unit forcing gains, row-major.
-#[derive(Debug, Clone, Default)]
-struct LinearStep {
-    /// Speed it was built for (NaN: not built).
-    speed: f64,
-    n: usize,
-    ns: usize,
-    nw: usize,
-    /// Rows n..ns of S, (ns − n) × ns.
-    s: Vec<f64>,
-    /// Gain per metre of alignment under each wheelset, (ns − n) × nw.
-    y0: Vec<f64>,
-    /// Gain per unit curvature, per radian of cant.
-    kappa: Vec<f64>,
-    cant: Vec<f64>,
-    /// Gain per N·m of yaw torque on each wheelset, (ns − n) × nw.
-    steer: Vec<f64>,
-    /// Gain per N (N·m) of each actuator, (ns − n) × na.
-    actuator: Vec<f64>,
-    na: usize,
-}
-
-impl LinearStep {
-    fn new(model: &LinearModel, v: f64) -> LinearStep {
-        let (n, ns, nw) = (model.n, model.n_states(), model.wheelset_y.len());
-        let sm = model.state_matrix(v);
-        let g = model.forcing_gains(v);
-        let rows = |m: &nalgebra::DMatrix<f64>| (n..ns).flat_map(|i| (0..m.ncols()).map(move |j| m[(i, j)])).collect::<Vec<f64>>();
-        LinearStep {
-            speed: v,
-            n,
-            ns,
-            nw,
-            s: rows(&sm),
-            y0: rows(&g.y0),
-            kappa: g.kappa.as_slice()[n..].to_vec(),
-            cant: g.cant.as_slice()[n..].to_vec(),
-            steer: rows(&g.steer),
-            actuator: rows(&g.actuator),
-            na: g.actuator.ncols(),
-        }
-    }
-
-    /// The constant forcing for curvature κ, cant φ0 and the yaw torque
-    /// `steer(k)` on each wheelset, into `f` (length ns − n).
-    fn forcing(&self, kappa: f64, cant: f64, steer: impl Fn(usize) -> f64, actuator: impl Fn(usize) -> f64, f: &mut [f64]) {
-        let nw = self.nw;
-        for (r, out) in f.iter_mut().enumerate() {
-            *out = self.kappa[r] * kappa + self.cant[r] * cant;
-        }
-        for k in 0..nw {
-            let t = steer(k);
-            if t != 0.0 {
-                for (r, out) in f.iter_mut().enumerate() {
-                    *out += self.steer[r * nw + k] * t;
-                }
-            }
-        }
-        let na = self.na;
-        for j in 0..na {
-            let force = actuator(j);
-            if force != 0.0 {
-                for (r, out) in f.iter_mut().enumerate() {
-                    *out += self.actuator[r * na + j] * force;
-                }
-            }
-        }
-    }
-
-    /// ẋ = S·x + f + gain·y0.
-    fn rhs(&self, f: &[f64], y0: &[f64], x: &[f64], dx: &mut [f64]) {
-        let (n, ns, nw) = (self.n, self.ns, self.nw);
-        dx[..n].copy_from_slice(&x[n..2 * n]);
-        for (r, (row, g)) in self.s.chunks_exact(ns).zip(self.y0.chunks_exact(nw.max(1))).enumerate() {
-            let mut acc = f[r] + dot(row, &x[..ns]);
-            for (a, y) in g.iter().zip(y0) {
-                acc += a * y;
-            }
-            dx[n + r] = acc;
-        }
-    }
-}
-
 impl Simulation {
     /// Builds the simulation of `desc` with its start values; relative paths
     /// in the file are taken from the current folder.
@@ -327,7 +344,7 @@ impl Simulation {
             param_names,
             initial: state.clone(),
             state,
-            lin: LinearStep { speed: f64::NAN, ..LinearStep::default() },
+            lin: LinearStep::unbuilt(),
             idx,
             offsets: Vec::new(),
             mean_offset: 0.0,
@@ -553,11 +570,7 @@ impl Simulation {
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, SimError> {
         let v = self.speed();
         let s0 = self.state.distance;
-        let y0_now = self.state.values[self.idx.y0];
-        match self.state.history.last_mut() {
-            Some(last) if last.0 >= s0 => last.1 = y0_now,
-            _ => self.state.history.push((s0, y0_now)),
-        }
+        history::record(&mut self.state.history, s0, self.state.values[self.idx.y0]);
         self.prune_history();
         let tol = match self.state.tolerance {
             Some(r) => Tolerance { rel: r, abs: r * 1e-3 },
@@ -586,24 +599,17 @@ impl Simulation {
         solver.set_step_size(state.step_size);
         match solver.integrate(&mut rhs, t, t + h, x, tol) {
             Ok(()) => {}
-            Err(IntegrationError::NonFinite(at)) => {
-                return Ok(StepOutcome::Terminated(format!(
-                    "the state became non-finite at t = {at} s: the vehicle is unstable at V = {v} m/s"
-                )));
-            }
+            Err(IntegrationError::NonFinite(time)) => return Ok(StepOutcome::Terminated(Termination::Unstable { time, speed: v })),
             Err(e) => return Err(e.into()),
         }
         let n = self.model.n;
-        if let Some((i, y)) = self.work.x[..n]
+        if let Some((i, &value)) = self.work.x[..n]
             .iter()
             .enumerate()
             .find(|(i, y)| self.asm.coords[*i].freedom == crate::vehicle::Freedom::Y && y.abs() > DIVERGENCE_LIMIT)
         {
-            let name = variables::coordinate_variable_name(&self.asm, i);
-            return Ok(StepOutcome::Terminated(format!(
-                "{name} = {y:.4} m exceeds ±{DIVERGENCE_LIMIT} m at t = {:.6} s: the vehicle diverged at V = {v} m/s (unstable), outside the linear model's validity",
-                t + h
-            )));
+            let variable = variables::coordinate_variable_name(&self.asm, i);
+            return Ok(StepOutcome::Terminated(Termination::Diverged { variable, value, time: t + h, speed: v }));
         }
         Ok(self.complete_step(t, h, v))
     }
@@ -615,12 +621,12 @@ impl Simulation {
     /// completes with a NaN to read.
     fn complete_step(&mut self, t: f64, h: f64, v: f64) -> StepOutcome {
         if let Some(i) = self.work.x.iter().position(|x| !x.is_finite()) {
-            return StepOutcome::Terminated(format!(
-                "the state became non-finite ({} = {}) at t = {:.6} s (V = {v} m/s)",
-                self.state_name(i),
-                self.work.x[i],
-                t + h
-            ));
+            return StepOutcome::Terminated(Termination::NonFiniteState {
+                variable: self.state_name(i),
+                value: self.work.x[i],
+                time: t + h,
+                speed: v,
+            });
         }
         let (time, distance) = (self.state.time, self.state.distance);
         self.finish_step(t, h, v);
@@ -629,7 +635,7 @@ impl Simulation {
         let Some((var, x)) = bad else {
             return StepOutcome::Completed;
         };
-        let reason = format!("the output {} became {x} at t = {:.6} s (V = {v} m/s)", var.name, t + h);
+        let reason = Termination::NonFiniteOutput { variable: var.name.clone(), value: *x, time: t + h, speed: v };
         // Back to the step's start: the state before the step is in work.x.
         std::mem::swap(&mut self.state.x, &mut self.work.x);
         self.state.time = time;
@@ -704,10 +710,8 @@ impl Simulation {
         };
         match result {
             Ok(()) => {}
-            Err(IntegrationError::NonFinite(at)) => {
-                return Ok(StepOutcome::Terminated(format!("the state became non-finite at t = {at} s (V = {v} m/s)")));
-            }
-            Err(e) => return Ok(StepOutcome::Terminated(format!("integration failed: {e}"))),
+            Err(IntegrationError::NonFinite(time)) => return Ok(StepOutcome::Terminated(Termination::NonFinite { time, speed: v })),
+            Err(e) => return Ok(StepOutcome::Terminated(Termination::Integration(e))),
         }
         for (k, ((w, b), off)) in wi.iter_mut().zip(base.iter()).zip(offsets.iter()).enumerate() {
             let s = s0 + v * h - off;
@@ -721,7 +725,7 @@ impl Simulation {
             }
         }
         if let Err(reason) = nl.validity(x, &Inputs { speed: v, mu, wheelsets: wi, actuators: act }) {
-            return Ok(StepOutcome::Terminated(format!("at t = {:.6} s the model left its validity: {reason}", t + h)));
+            return Ok(StepOutcome::Terminated(Termination::Invalid { time: t + h, reason }));
         }
         Ok(self.complete_step(t, h, v))
     }
@@ -780,7 +784,7 @@ impl Simulation {
         self.model = LinearModel::new(&asm);
         // Extreme (finite) parameters can overflow the matrices: refuse them here.
         let lin = LinearStep::new(&self.model, self.speed());
-        if lin.s.iter().chain(&lin.y0).chain(&lin.kappa).any(|x| !x.is_finite() || x.abs() > 1e150) {
+        if lin.overflows() {
             let extreme: Vec<String> = asm
                 .params
                 .iter()
@@ -905,19 +909,11 @@ impl Simulation {
         }
     }
 
-    /// Forgets alignment samples no wheelset can reach again. The front is
-    /// cut only when it is at least half of the history, so that a step costs
-    /// O(1) amortised instead of shifting the whole history every time.
+    /// Forgets alignment samples no wheelset can reach again (behind the
+    /// last wheelset by more than 1 m).
     fn prune_history(&mut self) {
         let keep_from = self.state.distance - self.offsets.iter().copied().fold(0.0, f64::max) - 1.0;
-        let h = &mut self.state.history;
-        let first_needed = h.partition_point(|p| p.0 < keep_from).saturating_sub(1);
-        if first_needed > 0 && 2 * first_needed >= h.len() {
-            h.drain(..first_needed);
-            for c in &mut self.work.cursor {
-                *c = c.saturating_sub(first_needed);
-            }
-        }
+        history::prune(&mut self.state.history, keep_from, &mut self.work.cursor);
     }
 
     /// Alignment under each wheelset at the current position (the current
@@ -1063,88 +1059,6 @@ impl Simulation {
     }
 }
 
-/// Σ aᵢ·bᵢ over equal-length slices, in four independent partial sums (the
-/// compiler keeps them in vector registers; the order of the additions is
-/// fixed, so the result is reproducible).
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let (ac, bc) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (ar, br) = (ac.remainder(), bc.remainder());
-    let mut p = [0.0f64; 4];
-    for (x, y) in ac.zip(bc) {
-        for k in 0..4 {
-            p[k] += x[k] * y[k];
-        }
-    }
-    let mut tail = 0.0;
-    for (x, y) in ar.iter().zip(br) {
-        tail += x * y;
-    }
-    (p[0] + p[1]) + (p[2] + p[3]) + tail
-}
-
-/// Linear interpolation between two samples (distance, value) at `s`.
-fn lerp(a: (f64, f64), b: (f64, f64), s: f64) -> f64 {
-    a.1 + (b.1 - a.1) * (s - a.0) / (b.0 - a.0)
-}
-
-/// y0 at distance `s` from the remembered samples (linear between them,
-/// held constant beyond both ends). The search starts at `cursor`, where the
-/// previous look-up of the same wheelset ended: successive look-ups move by
-/// a sample or less, so this costs O(1) instead of a search of the history.
-fn alignment_near(history: &[(f64, f64)], s: f64, cursor: &mut usize) -> f64 {
-    let len = history.len();
-    match history {
-        [] => 0.0,
-        [only] => only.1,
-        _ => {
-            let last = history[len - 1];
-            if s >= last.0 {
-                return last.1;
-            }
-            if s <= history[0].0 {
-                return history[0].1;
-            }
-            // The segment j − 1 .. j with history[j − 1].0 <= s < history[j].0.
-            let mut j = (*cursor).clamp(1, len - 1);
-            while history[j].0 <= s {
-                j += 1;
-            }
-            while history[j - 1].0 > s {
-                j -= 1;
-            }
-            *cursor = j;
-            lerp(history[j - 1], history[j], s)
-        }
-    }
-}
-
-/// [`alignment_near`] on the history with the sample `now` (the leader's
-/// current position and input) appended — or replacing the last sample if
-/// that is not behind it — without building that history.
-fn alignment_with_now(history: &[(f64, f64)], now: (f64, f64), s: f64, cursor: &mut usize) -> f64 {
-    let len = history.len();
-    match history.last() {
-        None => now.1,
-        Some(&last) if last.0 >= now.0 => {
-            let tip = (last.0, now.1);
-            if s >= tip.0 || len == 1 {
-                return now.1;
-            }
-            let prev = history[len - 2];
-            if s >= prev.0 { lerp(prev, tip, s) } else { alignment_near(&history[..len - 1], s, cursor) }
-        }
-        Some(&last) => {
-            if s >= now.0 {
-                now.1
-            } else if s > last.0 {
-                lerp(last, now, s)
-            } else {
-                alignment_near(history, s, cursor)
-            }
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1174,9 +1088,13 @@ mod tests {
         sim.state.values[mu] = f64::NAN;
         sim.work.x.copy_from_slice(&before);
         match sim.complete_step(2e-3, 1e-3, sim.speed()) {
-            StepOutcome::Terminated(reason) => {
-                assert!(reason.starts_with("the output wheelset[1].left.") && reason.contains("became NaN"), "{reason}");
+            StepOutcome::Terminated(Termination::NonFiniteOutput { variable, value, time, .. }) => {
+                assert!(
+                    variable.starts_with("wheelset[1].left.") && value.is_nan() && time == 2e-3 + 1e-3,
+                    "{variable} = {value} at {time}"
+                );
             }
+            StepOutcome::Terminated(other) => panic!("a NaN output reported as: {other}"),
             StepOutcome::Completed => panic!("a step with NaN outputs completed"),
         }
         assert_eq!(sim.time(), 2e-3);
@@ -1186,46 +1104,12 @@ mod tests {
         sim.work.x.copy_from_slice(&before);
         sim.work.x[0] = f64::INFINITY;
         match sim.complete_step(2e-3, 1e-3, sim.speed()) {
-            StepOutcome::Terminated(reason) => assert!(reason.starts_with("the state became non-finite (wheelset[1].y = inf)"), "{reason}"),
+            StepOutcome::Terminated(Termination::NonFiniteState { variable, value, .. }) => {
+                assert!(variable == "wheelset[1].y" && value == f64::INFINITY, "{variable} = {value}")
+            }
+            StepOutcome::Terminated(other) => panic!("an infinite state reported as: {other}"),
             StepOutcome::Completed => panic!("a step with an infinite state completed"),
         }
         assert_eq!(sim.state.x, before);
-    }
-
-    /// The incremental look-up gives what a fresh search gives (the
-    /// interpolation of the two samples around s), whatever the cursor.
-    #[test]
-    fn incremental_alignment_matches_a_search() {
-        let h: Vec<(f64, f64)> = (0..50).map(|i| (0.7 * i as f64, (0.3 * i as f64).sin() * 1e-3)).collect();
-        let search = |h: &[(f64, f64)], s: f64| -> f64 {
-            if s >= h[h.len() - 1].0 {
-                return h[h.len() - 1].1;
-            }
-            if s <= h[0].0 {
-                return h[0].1;
-            }
-            let j = h.partition_point(|p| p.0 <= s);
-            lerp(h[j - 1], h[j], s)
-        };
-        for start in [0usize, 3, 25, 49, 1000] {
-            let mut c = start;
-            for k in -20..400 {
-                let s = 0.091 * k as f64 * if k % 7 == 0 { 0.5 } else { 1.0 };
-                assert_eq!(alignment_near(&h, s, &mut c), search(&h, s), "s = {s}, start {start}");
-            }
-        }
-        // With the current sample appended or replacing the last one.
-        for now in [(34.3, 2e-3), (40.0, -1e-3)] {
-            let mut ext = h.clone();
-            match ext.last_mut() {
-                Some(l) if l.0 >= now.0 => l.1 = now.1,
-                _ => ext.push(now),
-            }
-            let mut c = 0;
-            for k in 0..450 {
-                let s = 0.1 * k as f64;
-                assert_eq!(alignment_with_now(&h, now, s, &mut c), search(&ext, s), "s = {s}, now {now:?}");
-            }
-        }
     }
 }

@@ -79,10 +79,10 @@ mod patterns;
 mod run;
 
 pub use patterns::{Pattern, PatternKind, Watch, pattern};
-pub use run::{Cycle, Outcome, RunSpec, Settle, growth_rate_of, run_at};
+pub use run::{Cycle, Outcome, RunSpec, Settle, Stop, growth_rate_of, run_at};
 
 use super::integrate::{Dopri5, IntegrationError, Tolerance};
-use super::nonlinear::{Inputs, NonlinearModel, WheelsetInput, linearise};
+use super::nonlinear::{Inputs, NonlinearModel, Validity, WheelsetInput, linearise};
 use crate::vehicle::Assembly;
 use rayon::prelude::*;
 
@@ -164,7 +164,7 @@ pub enum HuntingError {
         /// Time into the run, s.
         time: f64,
         /// The model's reason.
-        reason: String,
+        reason: Validity,
     },
 }
 

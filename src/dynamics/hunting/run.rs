@@ -1,8 +1,8 @@
 //! One run at one speed: integrate, cut the motion into periods, and judge
 //! the envelope (see the module docs of [`super`], "Judging a run").
 
-use crate::dynamics::integrate::{Dopri5, Tolerance};
-use crate::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput};
+use crate::dynamics::integrate::{Dopri5, IntegrationError, Tolerance};
+use crate::dynamics::nonlinear::{Inputs, NonlinearModel, Validity, WheelsetInput};
 
 /// How a run at one speed is judged.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -95,6 +95,35 @@ impl Outcome {
     }
 }
 
+/// Why a run left the model (a derailed or failed [`Cycle`]). Its
+/// `Display` (`t = … s: reason`) is what the CLI prints and writes.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Stop {
+    /// The model left its validity (checked every 50 samples).
+    Invalid {
+        /// Time into the run, s.
+        time: f64,
+        /// The model's reason.
+        reason: Validity,
+    },
+    /// The integrator failed.
+    Integration {
+        /// Start of the sample interval that failed, s.
+        time: f64,
+        /// The integrator's reason.
+        error: IntegrationError,
+    },
+}
+
+impl std::fmt::Display for Stop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Stop::Invalid { time, reason } => write!(f, "t = {time:.3} s: {reason}"),
+            Stop::Integration { time, error } => write!(f, "t = {time:.3} s: {error}"),
+        }
+    }
+}
+
 /// The result of a run at one speed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cycle {
@@ -103,7 +132,7 @@ pub struct Cycle {
     /// How the run ended.
     pub outcome: Outcome,
     /// Why the run left the model (derailed or failed), with the time.
-    pub reason: Option<String>,
+    pub reason: Option<Stop>,
     /// Index (into the watch list) of the coordinate whose zero crossings
     /// cut the motion into periods.
     pub observed: usize,
@@ -173,7 +202,7 @@ pub fn run_at(model: &NonlinearModel, spec: &RunSpec, x: &mut [f64]) -> Cycle {
         let t0 = k as f64 * h;
         if let Err(e) = solver.integrate(&mut rhs, t0, t0 + h, x, spec.tolerance) {
             outcome = Outcome::Failed;
-            reason = Some(format!("t = {t0:.3} s: {e}"));
+            reason = Some(Stop::Integration { time: t0, error: e });
             break;
         }
         t = t0 + h;
@@ -181,7 +210,7 @@ pub fn run_at(model: &NonlinearModel, spec: &RunSpec, x: &mut [f64]) -> Cycle {
             && let Err(why) = model.validity(x, &inp)
         {
             outcome = Outcome::Derailed;
-            reason = Some(format!("t = {t:.3} s: {why}"));
+            reason = Some(Stop::Invalid { time: t, reason: why });
             break;
         }
         let y = watched(x);

@@ -13,7 +13,7 @@ use crate::contact::kalker::{self, ContactPatch, CreepCoefficients};
 use crate::contact::profile::ProfileKind;
 use crate::contact::read::read_profile;
 use crate::contact::table::{ContactPoint, ContactTable, PointPair};
-use crate::dynamics::linear::{GRAVITY, LinearModel};
+use crate::dynamics::linear::{GRAVITY, LinearModel, Side};
 use crate::vehicle::{Assembly, ContactSpec, NonlinearElement};
 
 /// Largest number of coordinates q (the right-hand side uses a stack buffer).
@@ -61,6 +61,89 @@ pub enum NonlinearError {
         source: crate::contact::error::GeometryError,
     },
 }
+
+/// Why a state lies outside the nonlinear model's validity (what
+/// [`NonlinearModel::validity`] reports). Its `Display` is the message
+/// users see (CLI, FMU log); wheelsets are counted from 1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Validity {
+    /// The state vector does not have the model's length.
+    StateLength {
+        /// Entries given.
+        found: usize,
+        /// Entries of the model's state.
+        expected: usize,
+    },
+    /// A state component is NaN or infinite.
+    NonFiniteState {
+        /// Its index in the state vector.
+        index: usize,
+    },
+    /// The speed is not a finite number > 0, m/s.
+    Speed(f64),
+    /// The friction coefficient is negative or not finite.
+    Friction(f64),
+    /// A wheelset's yaw angle is beyond ±[`MAX_YAW`] (derailed).
+    Yaw {
+        /// Wheelset, from 1.
+        wheelset: usize,
+        /// Its yaw angle, rad.
+        psi: f64,
+    },
+    /// A wheelset's displacement from the track is beyond the contact
+    /// table (derailed or flange climbing).
+    BeyondTable {
+        /// Wheelset, from 1.
+        wheelset: usize,
+        /// |y − y0|, m.
+        offset: f64,
+        /// The table's half-width, m.
+        ymax: f64,
+    },
+    /// A wheel's vertical load is not positive (wheel lift).
+    WheelLift {
+        /// Wheelset, from 1.
+        wheelset: usize,
+        /// The lifting wheel.
+        side: Side,
+        /// Its vertical load Q, N.
+        load: f64,
+        /// The roll moment on the axle, N·m.
+        roll_moment: f64,
+    },
+}
+
+impl std::fmt::Display for Validity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Validity::StateLength { found, expected } => write!(f, "state has {found} entries, the model {expected}"),
+            Validity::NonFiniteState { index } => write!(f, "state {index} is not finite"),
+            Validity::Speed(v) => {
+                write!(f, "speed {v} m/s: the speed must be > 0 (direction = \"reverse\" in the vehicle file runs it backwards)")
+            }
+            Validity::Friction(mu) => write!(f, "friction coefficient {mu} is not usable"),
+            Validity::Yaw { wheelset, psi } => write!(f, "wheelset {wheelset}: yaw angle {psi:.3} rad beyond ±{MAX_YAW} rad (derailed)"),
+            Validity::BeyondTable { wheelset, offset, ymax } => write!(
+                f,
+                "wheelset {wheelset}: |y − y0| = {:.2} mm beyond the contact table (±{:.1} mm): derailed or flange climbing",
+                offset * 1e3,
+                ymax * 1e3
+            ),
+            Validity::WheelLift { wheelset, side, load, roll_moment } => {
+                let side = match side {
+                    Side::Left => "left",
+                    Side::Right => "right",
+                };
+                write!(
+                    f,
+                    "wheelset {wheelset} {side} wheel: vertical load {load:.0} N ≤ 0 (wheel lift: the roll moment {roll_moment:.0} N·m exceeds what the axle load can balance)"
+                )
+            }
+        }
+    }
+}
+
+impl std::error::Error for Validity {}
 
 fn field(field: impl Into<String>, reason: impl Into<String>) -> NonlinearError {
     NonlinearError::Field { field: field.into(), reason: reason.into() }
@@ -314,6 +397,23 @@ impl WheelPoints {
     fn rigid_index(&self) -> usize {
         usize::from(self.two && self.p[1].gap < self.p[0].gap)
     }
+}
+
+/// A wheelset's contact geometry at one lateral displacement relative to
+/// the track (what `NonlinearModel::wheels` gives).
+#[derive(Clone, Copy)]
+struct WheelsetContact {
+    /// Candidate contact points of the left and right wheels.
+    wheels: [WheelPoints; 2],
+    /// Roll slope dφ/dy of the wheelset, rad/m.
+    roll_slope: f64,
+    /// Whether the displacement lies inside the contact table (always for
+    /// the linearised geometry).
+    in_range: bool,
+    /// Lever arms of the left and right wheel loads about the wheelset's
+    /// centre, m: the rigid contacts' lateral positions (continuous in the
+    /// displacement).
+    levers: [f64; 2],
 }
 
 /// What one wheelset's contact gives.
@@ -665,61 +765,50 @@ impl NonlinearModel {
         }
     }
 
-    /// Whether the model is valid at `x`: Err on a non-finite state or input,
-    /// a lateral displacement beyond the contact table, non-positive speed,
-    /// or a wheel whose vertical load is not positive (wheel lift, possible
-    /// with `load_height`).
-    pub fn validity(&self, x: &[f64], input: &Inputs) -> Result<(), String> {
+    /// Whether the model is valid at `x`: Err with the reason on a state of
+    /// the wrong length, a non-finite state, a speed that is not > 0, an
+    /// unusable friction coefficient, a yaw angle beyond [`MAX_YAW`], a
+    /// lateral displacement beyond the contact table, or a wheel whose
+    /// vertical load is not positive (wheel lift, possible with `load_height`).
+    pub fn validity(&self, x: &[f64], input: &Inputs) -> Result<(), Validity> {
         if x.len() != self.n_states() {
-            return Err(format!("state has {} entries, the model {}", x.len(), self.n_states()));
+            return Err(Validity::StateLength { found: x.len(), expected: self.n_states() });
         }
-        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-            return Err(format!("state {i} is not finite"));
+        if let Some(index) = x.iter().position(|v| !v.is_finite()) {
+            return Err(Validity::NonFiniteState { index });
         }
         if !(input.speed > 0.0 && input.speed.is_finite()) {
-            return Err(format!(
-                "speed {} m/s: the speed must be > 0 (direction = \"reverse\" in the vehicle file runs it backwards)",
-                input.speed
-            ));
+            return Err(Validity::Speed(input.speed));
         }
         if !(input.mu >= 0.0 && input.mu.is_finite()) {
-            return Err(format!("friction coefficient {} is not usable", input.mu));
+            return Err(Validity::Friction(input.mu));
         }
         let f = self.forces_for_loads(x, input);
         for k in 0..self.ws.len() {
             let psi = x[self.ws[k].iy + 1];
             if psi.abs() > MAX_YAW {
-                return Err(format!("wheelset {}: yaw angle {psi:.3} rad beyond ±{MAX_YAW} rad (derailed)", k + 1));
+                return Err(Validity::Yaw { wheelset: k + 1, psi });
             }
             let c = self.contact(k, x, input, self.roll_moment(k, &f, input));
             if !c.in_range {
                 let wi = input.wheelsets.get(k).copied().unwrap_or_default();
-                return Err(format!(
-                    "wheelset {}: |y − y0| = {:.2} mm beyond the contact table (±{:.1} mm): derailed or flange climbing",
-                    k + 1,
-                    (x[self.ws[k].iy] - wi.y0).abs() * 1e3,
-                    self.table_of(k).map_or(0.0, |t| t.ymax()) * 1e3
-                ));
+                return Err(Validity::BeyondTable {
+                    wheelset: k + 1,
+                    offset: (x[self.ws[k].iy] - wi.y0).abs(),
+                    ymax: self.table_of(k).map_or(0.0, |t| t.ymax()),
+                });
             }
-            for (side, w) in [("left", &c.out.left), ("right", &c.out.right)] {
+            for (side, w) in [(Side::Left, &c.out.left), (Side::Right, &c.out.right)] {
                 if !(w.q > 0.0) {
-                    return Err(format!(
-                        "wheelset {} {side} wheel: vertical load {:.0} N ≤ 0 (wheel lift: the roll moment {:.0} N·m exceeds what the axle load can balance)",
-                        k + 1,
-                        w.q,
-                        self.roll_moment(k, &f, input)
-                    ));
+                    return Err(Validity::WheelLift { wheelset: k + 1, side, load: w.q, roll_moment: self.roll_moment(k, &f, input) });
                 }
             }
         }
         Ok(())
     }
 
-    /// Contact points of both wheels (left, right) at y_rel, with the roll
-    /// slope dφ/dy, whether y_rel lies inside the table, and the lever arms
-    /// of the wheel loads (the rigid contacts' lateral positions, continuous
-    /// in y_rel).
-    fn wheels(&self, k: usize, w: &Ws, y_rel: f64) -> ([WheelPoints; 2], f64, bool, (f64, f64)) {
+    /// The contact geometry of wheelset k at y_rel (see [`WheelsetContact`]).
+    fn wheels(&self, k: usize, w: &Ws, y_rel: f64) -> WheelsetContact {
         match &self.geometry {
             Geometry::Linearised(spring) => {
                 let mut out = [WheelPoints::default(); 2];
@@ -737,7 +826,7 @@ impl NonlinearModel {
                         gap: 0.0,
                     };
                 }
-                (out, w.roll_per_y, true, (w.l, w.l))
+                WheelsetContact { wheels: out, roll_slope: w.roll_per_y, in_range: true, levers: [w.l, w.l] }
             }
             Geometry::Table(tables) => {
                 let t = &tables[k];
@@ -767,7 +856,12 @@ impl NonlinearModel {
                         WheelPoints { p: [mk(&pp.tread), mk(&pp.flange)], two: true }
                     }
                 };
-                ([pair(&pts[0]), pair(&pts[1])], s.roll_slope, s.in_range, (s.row.axle_y_left.abs(), s.row.axle_y_right.abs()))
+                WheelsetContact {
+                    wheels: [pair(&pts[0]), pair(&pts[1])],
+                    roll_slope: s.roll_slope,
+                    in_range: s.in_range,
+                    levers: [s.row.axle_y_left.abs(), s.row.axle_y_right.abs()],
+                }
             }
         }
     }
@@ -844,7 +938,7 @@ impl NonlinearModel {
         let mu = if input.mu.is_finite() { input.mu.max(0.0) } else { 0.0 };
         let omega = v / w.r_ref + s;
         let y_rel = y - wi.y0;
-        let (wheels, roll_slope, in_range, (l_left, l_right)) = self.wheels(k, w, y_rel);
+        let WheelsetContact { wheels, roll_slope, in_range, levers: [l_left, l_right] } = self.wheels(k, w, y_rel);
         // Vertical and roll equilibrium: Q_L + Q_R = W, l_L·Q_L − l_R·Q_R = roll.
         let span = l_left + l_right;
         let loads = if self.load_height.is_some() && span > 0.0 {
