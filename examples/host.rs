@@ -13,10 +13,17 @@
 //! `wheelset[1].y_start=0.003` when the FMU has it and `--set` does not name
 //! it), initialises, steps with a
 //! fixed communication step and prints the `--output` variables (default:
-//! every wheelset's `y` and `psi`; Reals, or Booleans such as the nonlinear
-//! model's `wheelset[1].right.flange`, read with `fmi2GetBoolean` and
-//! printed as 0 or 1) every `--every` seconds as a table, then a one-line
-//! summary. A run that the FMU ends with `fmi2Discard` (a diverging
+//! every wheelset's `y` and `psi`; Reals in the shortest form that reads
+//! back to the same number, or Booleans such as the nonlinear model's
+//! `wheelset[1].right.flange`, read with `fmi2GetBoolean` and printed as 0
+//! or 1) every `--every` seconds as a table, then a one-line summary.
+//!
+//! The communication points are t_k = k·h and each `fmi2DoStep` is called
+//! with `(t_k, t_{k+1} − t_k)`, as fmpy's `simulate_fmu` does (its
+//! `simulateCS` computes `start_time + (n_steps + 1)·output_interval` and
+//! the difference to the current time), so that a run of this host and
+//! one of fmpy with the same start values make the same calls and give the
+//! same numbers to the last bit. A run that the FMU ends with `fmi2Discard` (a diverging
 //! vehicle) stops there, after asking `fmi2GetBooleanStatus(fmi2Terminated)`.
 //!
 //! The FMI logger is a C variadic function (`..., fmi2String message, ...)`),
@@ -353,8 +360,9 @@ fn run(o: &Options, dir: &Path) -> Result<(), String> {
             let mut peak = vec![0.0f64; out_vars.len()];
             let n = (o.stop_time / o.step).round() as usize;
             let print_every = ((o.every / o.step).round() as usize).max(1);
-            // A column is 16 wide, or wider than its name by one.
-            let widths: Vec<usize> = outputs.iter().map(|s| (s.chars().count() + 1).max(16)).collect();
+            // A column is 25 wide (a round-trip f64 in exponent form has at
+            // most 24 characters), or wider than its name by one.
+            let widths: Vec<usize> = outputs.iter().map(|s| (s.chars().count() + 1).max(25)).collect();
             println!("{:>8} {}", "time", outputs.iter().zip(&widths).map(|(s, &w)| format!("{s:>w$}")).collect::<String>());
             let mut t = 0.0;
             let mut steps = 0;
@@ -371,14 +379,15 @@ fn run(o: &Options, dir: &Path) -> Result<(), String> {
                 }
                 if k % print_every == 0 || k == n {
                     let cell = |((v, var), &w): ((&f64, &&Variable), &usize)| {
-                        if var.ty == "Boolean" { format!("{v:>w$}") } else { format!("{v:>w$.6e}") }
+                        if var.ty == "Boolean" { format!("{v:>w$}") } else { format!("{v:>w$e}") }
                     };
                     println!("{t:>8.3} {}", values.iter().zip(&out_vars).zip(&widths).map(cell).collect::<String>());
                 }
                 if k == n {
                     break;
                 }
-                let status = (fmi.do_step)(c, t, o.step, 1);
+                let next = (k + 1) as f64 * o.step;
+                let status = (fmi.do_step)(c, t, next - t, 1);
                 if status == DISCARD {
                     let mut terminated = 0;
                     (fmi.get_boolean_status)(c, TERMINATED, &mut terminated);
@@ -388,7 +397,7 @@ fn run(o: &Options, dir: &Path) -> Result<(), String> {
                 }
                 check("fmi2DoStep", status)?;
                 steps += 1;
-                t = (k + 1) as f64 * o.step;
+                t = next;
             }
             let status = (fmi.terminate)(c);
             if !discarded {

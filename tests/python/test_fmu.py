@@ -333,7 +333,12 @@ def test_nonlinear_flange_flags_in_a_tight_curve(export):
 
 def test_rust_host_reads_the_flange_flags(export):
     """examples/host.rs prints a Boolean output (read with fmi2GetBoolean) as
-    0/1; in a tight curve its column equals fmpy's record of the same run."""
+    0/1; in a tight curve its columns equal fmpy's record of the same run, the
+    Reals bit for bit: both load the same binary and make the same calls (the
+    host steps from t_k = k·h by t_{k+1} − t_k as fmpy's simulateCS does, and
+    prints round-trip numbers). The curvature is a start value on both sides:
+    an fmpy input signal would be re-set every step as w0·κ + w1·κ, which
+    need not be κ to the last bit."""
     import subprocess
     from conftest import ROOT
     exe = ROOT / "target" / "release" / "examples" / "host"
@@ -348,13 +353,14 @@ def test_rust_host_reads_the_flange_flags(export):
     lines = r.stdout.splitlines()
     assert lines[0].split() == ["time", *names]
     table = {float(ln.split()[0]): ln.split()[1:] for ln in lines[1:-1]}
-    signal = np.array([(0.0, kappa), (1.0, kappa)], dtype=[("time", np.float64), ("track.curvature", np.float64)])
-    ref = simulate_fmu(fmu, stop_time=1.0, output_interval=1e-3, input=signal,
-                       start_values={"V": 10.0, "wheelset[1].y_start": 0.003}, output=names)
+    ref = simulate_fmu(fmu, stop_time=1.0, output_interval=1e-3,
+                       start_values={"V": 10.0, "wheelset[1].y_start": 0.003, "track.curvature": kappa}, output=names)
+    assert len(ref) == 1001 and len(table) == 21
     seen = set()
     for t, cells in table.items():
         k = int(round(t / 1e-3))
-        assert float(cells[0]) == pytest.approx(ref["wheelset[1].y"][k], rel=1e-6, abs=1e-12), t
+        assert ref["time"][k] == pytest.approx(t, abs=1e-9)
+        assert float(cells[0]) == ref["wheelset[1].y"][k], (t, cells[0], repr(ref["wheelset[1].y"][k]))
         for name, cell in zip(names[1:], cells[1:]):
             assert cell in ("0", "1") and (cell == "1") == bool(ref[name][k]), (t, name)
             seen.add((name, cell))
