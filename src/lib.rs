@@ -19,6 +19,8 @@
 //!
 //! All quantities are SI: m, rad, s, kg, N.
 
+#![warn(missing_docs)]
+
 pub mod contact;
 pub mod dynamics;
 pub mod export;

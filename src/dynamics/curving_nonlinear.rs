@@ -621,8 +621,8 @@ impl<'a> Problem<'a> {
     fn continuation(&self, opts: &Options) -> Result<(Vec<f64>, Effort), String> {
         let scaled = |theta: f64| Curve { curvature: theta * self.curve.curvature, cant: theta * self.curve.cant, ..self.curve };
         let mut z = vec![0.0; self.unknowns.len()];
-        let mut effort = Effort::default();
-        effort.newton_iterations = self.on(&scaled(0.0)).newton(&mut z, opts).map_err(|e| format!("on straight track: {e}"))?;
+        let newton_iterations = self.on(&scaled(0.0)).newton(&mut z, opts).map_err(|e| format!("on straight track: {e}"))?;
+        let mut effort = Effort { newton_iterations, ..Effort::default() };
         let (mut theta, mut step) = (0.0f64, 0.25f64);
         let mut previous: Option<(f64, Vec<f64>)> = None;
         while theta < 1.0 {
@@ -773,13 +773,13 @@ struct Effort {
 
 /// The integrator the vehicle's `[solver]` picks at the curve's speed.
 enum Solver {
-    Explicit(Dopri5),
+    Explicit(Box<Dopri5>),
     Implicit(Box<Rosenbrock23>),
 }
 
 impl Solver {
     fn new(n: usize, implicit: bool) -> Solver {
-        if implicit { Solver::Implicit(Box::new(Rosenbrock23::new(n))) } else { Solver::Explicit(Dopri5::new(n)) }
+        if implicit { Solver::Implicit(Box::new(Rosenbrock23::new(n))) } else { Solver::Explicit(Box::new(Dopri5::new(n))) }
     }
 
     fn integrate<F>(&mut self, f: &mut F, t0: f64, t1: f64, x: &mut [f64], tol: Tolerance) -> Result<(), IntegrationError>

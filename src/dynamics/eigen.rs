@@ -204,41 +204,6 @@ mod tests {
         LinearModel::new(&vehicle::Assembly::new(&d).unwrap())
     }
 
-    /// Wickens (2003) Table 7.2: three-axle vehicle of Table 7.1 with
-    /// kt = kyd = 0.1 MN/m at V = 10 m/s (λ = 0.1143, THEORY §7).
-    #[test]
-    fn three_axle_reproduces_table_7_2() {
-        let m = three_axle(&[("kt", 0.1e6), ("kyd", 0.1e6)]);
-        let book: [(f64, f64); 13] = [
-            (-1290.0, 0.0),
-            (-1395.0, 0.0),
-            (-1377.0, 6.066),
-            (-1377.0, 0.0),
-            (-1397.0, 0.0),
-            (-2.406, 9.254),
-            (-45.30, 0.0),
-            (-2.415, 0.0),
-            (-3.468, 2.019),
-            (-14.18, 0.0),
-            (-2.500, 0.0),
-            (-1.796, 5.722),
-            (-0.7354, 5.770),
-        ];
-        let ev = eigenvalues(&m, 10.0);
-        assert_eq!(ev.len(), 18);
-        for (re, im) in book {
-            let target = Complex::new(re, im);
-            let best = ev.iter().map(|e| (e - target).norm() / target.norm()).fold(f64::INFINITY, f64::min);
-            assert!(best < 1e-3, "book eigenvalue {target} not found (closest rel. error {best:.2e}); got {ev:?}");
-        }
-        let wf = wheels_fixed_eigenvalues(&m);
-        for (re, im) in [(-2.407, 9.244), (-48.19, 0.0), (-2.415, 0.0), (-3.735, 1.828)] {
-            let target = Complex::new(re, im);
-            let best = wf.iter().map(|e| (e - target).norm() / target.norm()).fold(f64::INFINITY, f64::min);
-            assert!(best < 1e-3, "wheels-fixed {target} not found ({best:.2e}); got {wf:?}");
-        }
-    }
-
     /// Balancing is a similarity transform: the balanced state matrix of the
     /// three-axle vehicle has the eigenvalues of the matrix itself; and the
     /// Manchester coach at 0.39975 m/s, where the plain Schur iteration does

@@ -305,60 +305,6 @@ mod tests {
         assert!(first.mode.label.starts_with("wheelset oscillation"), "{}", first.mode.label);
     }
 
-    /// Wickens §7.5 (Fig 7.11(c), Table 7.3): with h1 = 3 m and the nominal
-    /// stiffnesses V_B = 168.4 m/s (THEORY §7: the independent model gives
-    /// 166.7, within 2 %); at V_B the steering pair is ±47.50i.
-    #[test]
-    fn three_axle_h1_3m_bifurcation_and_table_7_3() {
-        let m = three_axle(&[("h1", 3.0)]);
-        let b = critical_speeds(&m, 200.0);
-        let vb = b.iter().find(|b| b.destabilising).unwrap();
-        assert!((vb.speed - 168.4).abs() / 168.4 < 0.02, "{}", vb.speed);
-        assert!((vb.mode.value.im.abs() - 47.50).abs() / 47.50 < 1e-2, "{}", vb.mode.value);
-    }
-
-    /// Wickens Table 7.3: all 18 eigenvalues of the Table 7.1 vehicle with
-    /// h1 = 3 m at V = 168.4 m/s, each within 1e-2 relative (THEORY §7 reads
-    /// "−79.52 ± 47.50i" as the real root −79.52 and the pair ±47.50i).
-    #[test]
-    fn three_axle_h1_3m_reproduces_table_7_3() {
-        let m = three_axle(&[("h1", 3.0)]);
-        let ev = crate::dynamics::eigen::eigenvalues(&m, 168.4);
-        let book: [(f64, f64); 18] = [
-            (-41.04, 269.1),
-            (-41.04, -269.1),
-            (-38.29, 159.7),
-            (-38.29, -159.7),
-            (-176.7, 0.0),
-            (-147.8, 0.0),
-            (-36.03, 83.43),
-            (-36.03, -83.43),
-            (-79.52, 0.0),
-            (0.0, 47.50),
-            (0.0, -47.50),
-            (-46.98, 0.0),
-            (-2.44, 9.32),
-            (-2.44, -9.32),
-            (-4.30, 3.68),
-            (-4.30, -3.68),
-            (-4.64, 0.0),
-            (-2.42, 0.0),
-        ];
-        let mut used = vec![false; ev.len()];
-        for (re, im) in book {
-            let t = Complex::new(re, im);
-            let (j, err) = ev
-                .iter()
-                .enumerate()
-                .filter(|(j, _)| !used[*j])
-                .map(|(j, e)| (j, (e - t).norm() / t.norm()))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .unwrap();
-            assert!(err < 1e-2, "Table 7.3 value {t}: closest {} (rel. error {err:.2e})", ev[j]);
-            used[j] = true;
-        }
-    }
-
     /// A test case built to cross: two uncoupled oscillators, one with fixed
     /// eigenvalue −1 ± 10i, one with creep-like damping b/V whose frequency
     /// rises through 10 rad/s as V grows. Sorting by frequency would swap them

@@ -576,9 +576,16 @@ impl Simulation {
             Some(r) => Tolerance { rel: r, abs: r * 1e-3 },
             None => Tolerance::default(),
         };
-        if let Some(nl) = self.nonlinear.clone() {
-            return self.step_nonlinear(&nl, t, h, v, tol);
+        match self.nonlinear.clone() {
+            Some(nl) => self.step_nonlinear(&nl, t, h, v, tol),
+            None => self.step_linear(t, h, v, tol),
         }
+    }
+
+    /// The linear model's step: ẋ = S·x + f with the alignment under each
+    /// wheelset, then the divergence check.
+    fn step_linear(&mut self, t: f64, h: f64, v: f64, tol: Tolerance) -> Result<StepOutcome, SimError> {
+        let s0 = self.state.distance;
         if v != self.lin.speed {
             self.lin = LinearStep::new(&self.model, v);
         }
@@ -678,6 +685,8 @@ impl Simulation {
         self.accel_dirty = true;
     }
 
+    /// The nonlinear model's step (the stiff integrator where the solver
+    /// settings ask for it), then the validity check at the step's end.
     fn step_nonlinear(&mut self, nl: &NonlinearModel, t: f64, h: f64, v: f64, tol: Tolerance) -> Result<StepOutcome, SimError> {
         let mu = self.input_at(self.idx.mu);
         let s0 = self.state.distance;

@@ -1,6 +1,7 @@
 //! Where hunting is looked for: the watched coordinates (every wheelset's
 //! and body's lateral displacement) and the starting patterns of the branch
 //! search, built from the vehicle's assembly.
+#![allow(clippy::neg_cmp_op_on_partial_ord)] // negated comparisons reject NaN
 
 use crate::dynamics::nonlinear::{NonlinearModel, linearise};
 use crate::dynamics::stability::eigenvector;

@@ -1,5 +1,6 @@
 //! One run at one speed: integrate, cut the motion into periods, and judge
 //! the envelope (see the module docs of [`super`], "Judging a run").
+#![allow(clippy::neg_cmp_op_on_partial_ord)] // negated comparisons reject NaN
 
 use crate::dynamics::integrate::{Dopri5, IntegrationError, Tolerance};
 use crate::dynamics::nonlinear::{Inputs, NonlinearModel, Validity, WheelsetInput};
