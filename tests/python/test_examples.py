@@ -217,7 +217,9 @@ def test_rust_host_matches_fmpy(export):
     for t, values in table.items():
         k = int(round(t / 1e-3))
         for name, v in zip(header[1:], values):
-            assert v == pytest.approx(ref[name][k], rel=1e-6, abs=1e-12), (t, name)
+            # Both run the same binary with the same doStep arguments (t_k = k·h),
+            # and the host prints round-trip numbers: bit-equal.
+            assert v == ref[name][k], (t, name)
     assert lines[-1].startswith("wickens-two-axle: 1000 steps")
 
     r = subprocess.run([str(_host_binary()), fmu, "--stop-time", "5", "--set", "V=95"], capture_output=True, text=True)
