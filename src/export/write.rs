@@ -65,7 +65,26 @@ pub fn remove_unfinished() -> Vec<PathBuf> {
 /// What the target `path` is if it exists and is not a regular file:
 /// `a folder`, `a FIFO (named pipe)`, … (a symbolic link is not followed).
 fn special_kind(path: &Path) -> Result<Option<&'static str>, std::io::Error> {
+    #[cfg(unix)]
     use std::os::unix::fs::FileTypeExt;
+    // Elsewhere (Windows) there are no such file types.
+    #[cfg(not(unix))]
+    trait FileTypeExt {
+        fn is_fifo(&self) -> bool {
+            false
+        }
+        fn is_socket(&self) -> bool {
+            false
+        }
+        fn is_char_device(&self) -> bool {
+            false
+        }
+        fn is_block_device(&self) -> bool {
+            false
+        }
+    }
+    #[cfg(not(unix))]
+    impl FileTypeExt for std::fs::FileType {}
     let t = match std::fs::symlink_metadata(path) {
         Ok(m) => m.file_type(),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
@@ -114,6 +133,7 @@ fn part_prefix(name: &str) -> String {
 }
 
 /// Whether process `pid` exists (`kill(pid, 0)` does not fail with ESRCH).
+#[cfg(unix)]
 fn process_alive(pid: i32) -> bool {
     unsafe extern "C" {
         fn kill(pid: i32, sig: i32) -> i32;
@@ -125,6 +145,12 @@ fn process_alive(pid: i32) -> bool {
     // SAFETY: signal 0 sends nothing; it only checks that the process exists.
     let r = unsafe { kill(pid, 0) };
     r == 0 || std::io::Error::last_os_error().raw_os_error() != Some(ESRCH)
+}
+
+/// Elsewhere (Windows) every process counts as alive: part files are left alone.
+#[cfg(not(unix))]
+fn process_alive(_pid: i32) -> bool {
+    true
 }
 
 /// Removes the part files of `target` (`.NAME.part-PID` beside it, regular
@@ -231,6 +257,7 @@ impl ScratchDir {
     /// Creates the folder `railfmu-<purpose>-PID-N-NANOS`; fails rather than
     /// use a folder that exists.
     pub fn new(purpose: &str) -> std::io::Result<ScratchDir> {
+        #[cfg(unix)]
         use std::os::unix::fs::DirBuilderExt;
         use std::sync::atomic::{AtomicUsize, Ordering};
         static N: AtomicUsize = AtomicUsize::new(0);
@@ -238,7 +265,11 @@ impl ScratchDir {
         let n = N.fetch_add(1, Ordering::Relaxed);
         let path = std::env::temp_dir().join(format!("railfmu-{purpose}-{}-{n}-{nanos}", std::process::id()));
         let mut list = unfinished();
+        #[cfg(unix)]
         std::fs::DirBuilder::new().mode(0o700).create(&path)?;
+        // Windows: the user's temporary folder is private already.
+        #[cfg(not(unix))]
+        std::fs::DirBuilder::new().create(&path)?;
         list.push(path.clone());
         Ok(ScratchDir { path })
     }

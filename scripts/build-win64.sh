@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Builds the FMU library for 64-bit Windows (x86_64-pc-windows-gnu) on Linux
+# and prints the DLL's path as the last line of stdout:
+#   target/x86_64-pc-windows-gnu/fmu/railfmu.dll
+#
+# Which compiler:
+# - a rustup toolchain that has the target installed
+#   (`rustup target list --installed` lists x86_64-pc-windows-gnu): used as is;
+# - otherwise Debian's rustc-web with the standard library's sources
+#   (rust-web-src), built for the target with -Zbuild-std
+#   (RUSTC_BOOTSTRAP=1 lets the stable compiler take the unstable flag).
+# Both link with mingw-w64's gcc (x86_64-w64-mingw32-gcc), libgcc statically:
+# the DLL imports system DLLs only.
+#
+# Run as root it installs what is missing with apt-get (rustc-web cargo-web
+# rust-web-src gcc-mingw-w64-x86-64); otherwise it names the packages and stops.
+# Safe to run again: a second run is a no-op build.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+target=x86_64-pc-windows-gnu
+linker=x86_64-w64-mingw32-gcc
+dll=target/$target/fmu/railfmu.dll
+
+say() { echo "build-win64: $*" >&2; }
+
+# The rustup route, when its toolchain has the target.
+use_rustup=0
+if command -v rustup >/dev/null 2>&1 && rustup target list --installed 2>/dev/null | grep -qx "$target"; then
+    use_rustup=1
+fi
+
+# Debian packages this route needs: command or file that shows it → package.
+missing=()
+command -v "$linker" >/dev/null 2>&1 || missing+=(gcc-mingw-w64-x86-64)
+if [ "$use_rustup" = 0 ]; then
+    [ -x /usr/bin/rustc ] || missing+=(rustc-web)
+    [ -x /usr/bin/cargo ] || missing+=(cargo-web)
+    [ -d /usr/lib/rustlib/src/rust/library/std ] || missing+=(rust-web-src)
+fi
+if [ ${#missing[@]} -gt 0 ]; then
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+        say "installing ${missing[*]}"
+        DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}" >&2 ||
+            { apt-get update >&2 && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}" >&2; }
+    else
+        say "missing: ${missing[*]}; install them (as root: apt-get install ${missing[*]})"
+        say "or add the target to a rustup toolchain (rustup target add $target) and install gcc-mingw-w64-x86-64"
+        exit 1
+    fi
+fi
+
+# No path of this machine in the DLL (panic locations): remap the checkout,
+# cargo's home and the standard library's sources to neutral names. These
+# flags replace .cargo/config.toml's build.rustflags for this target (cargo
+# takes target.<triple>.rustflags instead of build.rustflags, not both).
+cargo_home=${CARGO_HOME:-$HOME/.cargo}
+flags=("--remap-path-prefix=$root=railfmu" "--remap-path-prefix=$cargo_home=cargo-home")
+if [ "$use_rustup" = 1 ]; then
+    sysroot=$(rustc --print sysroot)
+    flags+=("--remap-path-prefix=$sysroot/lib/rustlib/src/rust=rust")
+else
+    src=/usr/lib/rustlib/src/rust
+    flags+=("--remap-path-prefix=$src=rust" "--remap-path-prefix=$(readlink -f "$src")=rust")
+fi
+# libgcc linked in statically (rustc links gcc_eh and libpthread.a
+# statically already when every crate is; this keeps gcc's driver from
+# adding libgcc_s to a -shared link).
+flags+=("-Clink-arg=-static-libgcc")
+# RUSTFLAGS would override the per-target flags below: keep it out.
+unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_RUSTFLAGS
+export CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=$linker
+export CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS="${flags[*]}"
+
+args=(build --profile fmu --lib --no-default-features --locked --target "$target")
+start=$(date +%s)
+if [ "$use_rustup" = 1 ]; then
+    say "rustup toolchain $(rustc -V | cut -d' ' -f2) with its $target standard library"
+    nice -n 10 cargo "${args[@]}" >&2
+else
+    say "Debian $(/usr/bin/rustc -V | cut -d' ' -f2) with -Zbuild-std (first build: also the standard library)"
+    RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 nice -n 10 /usr/bin/cargo "${args[@]}" -Zbuild-std=std,panic_unwind >&2
+fi
+say "done in $(($(date +%s) - start)) s"
+[ -f "$dll" ] || { say "the build ended without $dll"; exit 1; }
+echo "$dll"
