@@ -52,8 +52,9 @@ fi
 
 # No path of this machine in the DLL (panic locations): remap the checkout,
 # cargo's home and the standard library's sources to neutral names. These
-# flags replace .cargo/config.toml's build.rustflags for this target (cargo
-# takes target.<triple>.rustflags instead of build.rustflags, not both).
+# flags replace .cargo/config.toml's build.rustflags (written by
+# scripts/setup.sh for the checkout it ran in; a worktree or a moved checkout
+# would otherwise leave its own path in the DLL).
 cargo_home=${CARGO_HOME:-$HOME/.cargo}
 flags=("--remap-path-prefix=$root=railfmu" "--remap-path-prefix=$cargo_home=cargo-home")
 if [ "$use_rustup" = 1 ]; then
@@ -67,10 +68,14 @@ fi
 # statically already when every crate is; this keeps gcc's driver from
 # adding libgcc_s to a -shared link).
 flags+=("-Clink-arg=-static-libgcc")
-# RUSTFLAGS would override the per-target flags below: keep it out.
-unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_RUSTFLAGS
+# CARGO_ENCODED_RUSTFLAGS (flags separated by 0x1f, so a path may hold
+# spaces) takes precedence over RUSTFLAGS and every rustflags of the config;
+# with --target it reaches the target's crates and the standard library only,
+# not build scripts.
+unset RUSTFLAGS CARGO_BUILD_RUSTFLAGS
+CARGO_ENCODED_RUSTFLAGS=$(IFS=$'\x1f'; printf '%s' "${flags[*]}")
+export CARGO_ENCODED_RUSTFLAGS
 export CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=$linker
-export CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS="${flags[*]}"
 
 args=(build --profile fmu --lib --no-default-features --locked --target "$target")
 start=$(date +%s)

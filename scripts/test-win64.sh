@@ -176,7 +176,8 @@ for run in "${runs[@]}"; do
     read -r name amp kind <<<"$run"
     dir=$out/fmü/$name
     tag=$name-$amp
-    read -r guid y0 reals bools < <(describe "$dir/modelDescription.xml" "$out/$name-names.txt")
+    desc=$(describe "$dir/modelDescription.xml" "$out/$name-names.txt") || fail "cannot read $dir/modelDescription.xml"
+    read -r guid y0 reals bools <<<"$desc"
     nreal=$(tr ',' '\n' <<<"$reals" | wc -l)
     say "$tag: track.y0 is value reference $y0; $nreal Real outputs, Boolean outputs: $bools"
     ulp=$(python3 -c "import math; print(repr(math.nextafter($amp, 1)))")
@@ -191,9 +192,11 @@ for run in "${runs[@]}"; do
     "$wine" "$out/win/host.exe" "$wdll" "$wuri" "$guid" "$y0" "$reals" "$bools" 0 "$amp" \
         >"$out/$tag-wine.txt" 2>"$out/$tag-wine.err" || fail "wine host on $tag ($wuri): $(tail -3 "$out/$tag-wine.err")"
     say "$tag: wine run $(python3 -c "print(f'{$(date +%s.%N) - $t0:.1f}')") s; $(tail -1 "$out/$tag-wine.err")"
-    compare() { python3 tests/win64/compare.py "$1" "$2" "$out/$name-names.txt" || fail "comparing $1 with $2"; }
-    read -r sens sens_at sens_of <<<"$(compare "$out/$tag-linux-$amp.txt" "$out/$tag-linux-$ulp.txt")"
-    read -r diff diff_at diff_of <<<"$(compare "$out/$tag-linux-$amp.txt" "$out/$tag-wine.txt")"
+    names=$out/$name-names.txt
+    res=$(python3 tests/win64/compare.py "$out/$tag-linux-$amp.txt" "$out/$tag-linux-$ulp.txt" "$names") || fail "$tag: comparing the Linux runs"
+    read -r sens sens_at sens_of <<<"$res"
+    res=$(python3 tests/win64/compare.py "$out/$tag-linux-$amp.txt" "$out/$tag-wine.txt" "$names") || fail "$tag: comparing Linux and wine"
+    read -r diff diff_at diff_of <<<"$res"
     say "$tag: linux64 vs win64 $diff (at $diff_at, $diff_of); linux64 vs linux64 with the amplitude one ulp up: $sens (at $sens_at, $sens_of)"
     case $kind in
         strict)
