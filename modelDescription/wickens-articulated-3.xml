@@ -1,21 +1,25 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wickens-articulated-3" guid="{4797a1f1-8d0c-feb1-2638-1c59afab1e69}" description="Articulated three-axle vehicle, three car bodies, self-steered by inter-wheelset shear springs kyd, kt (Fig 8.6(b))" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wickens-articulated-3" guid="{4797a1f1-8d0c-feb1-2638-1c59afab1e69}" description="Articulated three-axle vehicle, three car bodies, self-steered by inter-wheelset shear springs kyd, kt (Fig 8.6(b))" author="railfmu" version="0.1.0" license="Apache-2.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="railfmu" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="mrad" factor="1000.0"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
     </Unit>
     <Unit name="N.m2">
       <BaseUnit kg="1" m="3" s="-2"/>
@@ -37,12 +41,14 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="mrad/s" factor="1000.0"/>
     </Unit>
     <Unit name="1/m">
       <BaseUnit m="-1"/>
@@ -53,465 +59,470 @@
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusError" description="the reason of every call that returns fmi2Warning, fmi2Discard or fmi2Error (always logged)"/>
-    <Category name="logEvents" description="instantiation, initialisation, termination, resets and FMU-state restores"/>
-    <Category name="logAll" description="every call with its main arguments (implies the other categories)"/>
+    <Category name="logStatusError" description="the reason of every call that returns fmi2Discard or fmi2Error (always logged)"/>
+    <Category name="logStatusWarning" description="the reason of every call that returns fmi2Warning (always logged)"/>
+    <Category name="logEvents" description="instantiation, initialisation, termination, resets and FMU-state restores (on with loggingOn)"/>
+    <Category name="logCalls" description="every call with its main arguments: the call trace (only when asked for by name, by logAll, or with no categories)"/>
+    <Category name="logAll" description="every category at once"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="V" valueReference="0" causality="input" variability="continuous" description="forward speed (magnitude, within min and max), e.g. from a longitudinal train model; held over each step; the linear matrices are rebuilt when it changes, the nonlinear model keeps the wheelsets&apos; spin">
-      <Real start="30.0" unit="m/s" min="0.1" max="500.0"/>
+      <Real unit="m/s" displayUnit="km/h" min="0.1" max="500.0" start="30.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="track.y0" valueReference="1" causality="input" variability="continuous" description="lateral alignment of the track centreline under the leading wheelset; trailing wheelsets see it delayed by their distance">
-      <Real start="0.0" unit="m" min="-1.0" max="1.0"/>
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="track.curvature" valueReference="2" causality="input" variability="continuous" description="track curvature, positive for a curve towards +y (left)">
-      <Real start="0.0" unit="1/m" min="-0.1" max="0.1"/>
+      <Real unit="1/m" min="-0.1" max="0.1" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="track.cant" valueReference="3" causality="input" variability="continuous" description="track cant angle, positive raising the right (outer, for a left curve) rail">
-      <Real start="0.0" unit="rad" min="-0.25" max="0.25"/>
+      <Real unit="rad" displayUnit="mrad" min="-0.25" max="0.25" start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="wheelset[1].steer_torque" valueReference="4" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
+      <Real unit="N.m" displayUnit="kN.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="wheelset[2].steer_torque" valueReference="5" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
+      <Real unit="N.m" displayUnit="kN.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="wheelset[3].steer_torque" valueReference="6" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
+      <Real unit="N.m" displayUnit="kN.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="I" valueReference="7" causality="parameter" variability="fixed" description="wheelset yaw inertia I">
-      <Real start="700.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="1e-6" max="10000000000.0" start="700.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="Ixb" valueReference="8" causality="parameter" variability="fixed" description="outer car body roll inertia Ixb (printed as the first &apos;Ixc&apos; of Table 8.1)">
-      <Real start="12000.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="1e-6" max="10000000000.0" start="12000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="Ixc" valueReference="9" causality="parameter" variability="fixed" description="central car body roll inertia Ixc">
-      <Real start="8400.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="1e-6" max="10000000000.0" start="8400.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="Iy" valueReference="10" causality="parameter" variability="fixed" description="wheelset spin inertia Iy">
-      <Real start="250.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="0.0" max="10000000000.0" start="250.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="Izb" valueReference="11" causality="parameter" variability="fixed" description="outer car body yaw inertia Izb">
-      <Real start="130000.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="1e-6" max="10000000000.0" start="130000.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="Izc" valueReference="12" causality="parameter" variability="fixed" description="central car body yaw inertia Izc (printed as the second &apos;Izb&apos; of Table 8.1)">
-      <Real start="9000.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="1e-6" max="10000000000.0" start="9000.0"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="W" valueReference="13" causality="parameter" variability="fixed" description="axle load W = (2 mb + mc + 3 m) g / 3">
-      <Real start="100600.0" unit="N"/>
+      <Real unit="N" min="0.0" max="100000000.0" start="100600.0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="c" valueReference="14" causality="parameter" variability="fixed" description="distance of the outer body&apos;s centre from the central wheelset c">
-      <Real start="6.25" unit="m"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="6.25"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="cphi1" valueReference="15" causality="parameter" variability="fixed" description="roll damping, outer wheelset to outer body cφ1">
-      <Real start="50000.0" unit="N.m.s/rad"/>
+      <Real unit="N.m.s/rad" min="0.0" max="100000000000.0" start="50000.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="cphi2" valueReference="16" causality="parameter" variability="fixed" description="roll damping, central wheelset to central body cφ2">
-      <Real start="50000.0" unit="N.m.s/rad"/>
+      <Real unit="N.m.s/rad" min="0.0" max="100000000000.0" start="50000.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="cphib" valueReference="17" causality="parameter" variability="fixed" description="roll damping of each articulation cφb">
-      <Real start="0.0" unit="N.m.s/rad"/>
+      <Real unit="N.m.s/rad" min="0.0" max="100000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="cpsi1" valueReference="18" causality="parameter" variability="fixed" description="yaw damping, outer wheelset to outer body cψ1">
-      <Real start="0.0" unit="N.m.s/rad"/>
+      <Real unit="N.m.s/rad" min="0.0" max="100000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="cpsi2" valueReference="19" causality="parameter" variability="fixed" description="yaw damping, central wheelset to central body cψ2">
-      <Real start="0.0" unit="N.m.s/rad"/>
+      <Real unit="N.m.s/rad" min="0.0" max="100000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="cpsib" valueReference="20" causality="parameter" variability="fixed" description="yaw damping of each articulation cψb">
-      <Real start="0.0" unit="N.m.s/rad"/>
+      <Real unit="N.m.s/rad" min="0.0" max="100000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="ct" valueReference="21" causality="parameter" variability="fixed" description="shear damping between the outer wheelsets ct">
-      <Real start="0.0" unit="N.s/m"/>
+      <Real unit="N.s/m" min="0.0" max="100000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="cy1" valueReference="22" causality="parameter" variability="fixed" description="lateral damping, outer wheelset to outer body cy1 (Table 8.1 prints 200 kNs/m; 50 kNs/m reproduces Table 8.2)">
-      <Real start="50000.0" unit="N.s/m"/>
+      <Real unit="N.s/m" min="0.0" max="100000000000.0" start="50000.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="cy2" valueReference="23" causality="parameter" variability="fixed" description="lateral damping, central wheelset to central body cy2">
-      <Real start="50000.0" unit="N.s/m"/>
+      <Real unit="N.s/m" min="0.0" max="100000000000.0" start="50000.0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="cyb" valueReference="24" causality="parameter" variability="fixed" description="lateral damping of each articulation cyb">
-      <Real start="0.0" unit="N.s/m"/>
+      <Real unit="N.s/m" min="0.0" max="100000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="cyd" valueReference="25" causality="parameter" variability="fixed" description="shear damping between adjacent wheelsets cyd">
-      <Real start="0.0" unit="N.s/m"/>
+      <Real unit="N.s/m" min="0.0" max="100000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="d" valueReference="26" causality="parameter" variability="fixed" description="height of every suspension element below the body centres d (d1 = d2 = d3 = d4)">
-      <Real start="0.2" unit="m"/>
+      <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="delta0" valueReference="27" causality="parameter" variability="fixed" description="contact angle at central position δ0 (Fig 2.2 profile)">
-      <Real start="0.0493" unit="rad"/>
+      <Real unit="rad" min="-1.5" max="1.5" start="0.0493"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="epsilon" valueReference="28" causality="parameter" variability="fixed" description="contact angle parameter ε (Fig 2.2 profile)">
-      <Real start="6.423"/>
+      <Real unit="1" min="-1000.0" max="1000.0" start="6.423"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="f11" valueReference="29" causality="parameter" variability="fixed" description="longitudinal creep coefficient f11">
-      <Real start="8830000.0" unit="N"/>
+      <Real unit="N" min="0.0" max="100000000000.0" start="8830000.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="f22" valueReference="30" causality="parameter" variability="fixed" description="lateral creep coefficient f22">
-      <Real start="8060000.0" unit="N"/>
+      <Real unit="N" min="0.0" max="100000000000.0" start="8060000.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="f23" valueReference="31" causality="parameter" variability="fixed" description="lateral/spin creep coefficient f23">
-      <Real start="17700.0" unit="N.m"/>
+      <Real unit="N.m" min="-100000000000.0" max="100000000000.0" start="17700.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="f33" valueReference="32" causality="parameter" variability="fixed" description="spin creep coefficient f33 (not printed in the book; chosen; unused by the linear model)">
-      <Real start="20.0" unit="N.m2"/>
+      <Real unit="N.m2" min="0.0" max="100000000000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="h" valueReference="33" causality="parameter" variability="fixed" description="distance of the outer wheelset ahead of its car body&apos;s centre h">
-      <Real start="2.0" unit="m"/>
+      <Real unit="m" start="2.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="h1" valueReference="34" causality="parameter" variability="fixed" description="distance of the articulation behind the outer body&apos;s centre h1">
-      <Real start="3.75" unit="m"/>
+      <Real unit="m" start="3.75"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="h3" valueReference="35" causality="parameter" variability="fixed" description="position of the kyd shear springs from the central wheelset h3 (not printed; (c + h)/2 fits Table 8.2)">
-      <Real start="4.125" unit="m"/>
+    <ScalarVariable name="h3" valueReference="35" causality="calculatedParameter" variability="fixed" initial="calculated" description="position of the kyd shear springs from the central wheelset h3 (not printed; (c + h)/2 fits Table 8.2); calculated: (c + h)/2 (follows the parameters it names; cannot be set)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="kphi1" valueReference="36" causality="parameter" variability="fixed" description="roll stiffness, outer wheelset to outer body kφ1">
-      <Real start="1000000.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" min="0.0" max="1000000000000000.0" start="1000000.0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="kphi2" valueReference="37" causality="parameter" variability="fixed" description="roll stiffness, central wheelset to central body kφ2">
-      <Real start="1000000.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" min="0.0" max="1000000000000000.0" start="1000000.0"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="kphib" valueReference="38" causality="parameter" variability="fixed" description="roll stiffness of each articulation kφb">
-      <Real start="0.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="kpsi1" valueReference="39" causality="parameter" variability="fixed" description="yaw stiffness, outer wheelset to outer body kψ1 (zero: h1 ≠ (c − h)/2, eq 8.2.33)">
-      <Real start="0.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="kpsi2" valueReference="40" causality="parameter" variability="fixed" description="yaw stiffness, central wheelset to central body kψ2">
-      <Real start="5000000.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" min="0.0" max="1000000000000000.0" start="5000000.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="kpsib" valueReference="41" causality="parameter" variability="fixed" description="yaw stiffness of each articulation kψb">
-      <Real start="0.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="kt" valueReference="42" causality="parameter" variability="fixed" description="shear stiffness between the outer wheelsets kt">
-      <Real start="100000.0" unit="N/m"/>
+      <Real unit="N/m" min="0.0" max="1000000000000000.0" start="100000.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="ky1" valueReference="43" causality="parameter" variability="fixed" description="lateral stiffness, outer wheelset to outer body ky1">
-      <Real start="230000.0" unit="N/m"/>
+      <Real unit="N/m" min="0.0" max="1000000000000000.0" start="230000.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="ky2" valueReference="44" causality="parameter" variability="fixed" description="lateral stiffness, central wheelset to central body ky2">
-      <Real start="230000.0" unit="N/m"/>
+      <Real unit="N/m" min="0.0" max="1000000000000000.0" start="230000.0"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="kyb" valueReference="45" causality="parameter" variability="fixed" description="lateral stiffness of each articulation kyb">
-      <Real start="1000000.0" unit="N/m"/>
+      <Real unit="N/m" min="0.0" max="1000000000000000.0" start="1000000.0"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="kyd" valueReference="46" causality="parameter" variability="fixed" description="shear stiffness between adjacent wheelsets kyd">
-      <Real start="100000.0" unit="N/m"/>
+      <Real unit="N/m" min="0.0" max="1000000000000000.0" start="100000.0"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="l" valueReference="47" causality="parameter" variability="fixed" description="half the distance between contact points l">
-      <Real start="0.7452" unit="m"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.7452"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="lambda" valueReference="48" causality="parameter" variability="fixed" description="conicity λ (not printed in Table 8.1; the value fitted to Table 7.2, which also reproduces Table 8.2)">
-      <Real start="0.1143"/>
+      <Real unit="1" min="-1000.0" max="1000.0" start="0.1143"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="m" valueReference="49" causality="parameter" variability="fixed" description="wheelset mass m">
-      <Real start="1250.0" unit="kg"/>
+      <Real unit="kg" min="0.001" max="10000000.0" start="1250.0"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="mb" valueReference="50" causality="parameter" variability="fixed" description="outer car body mass mb (bodies b and d)">
-      <Real start="10000.0" unit="kg"/>
+      <Real unit="kg" min="0.001" max="10000000.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="mc" valueReference="51" causality="parameter" variability="fixed" description="central car body mass mc">
-      <Real start="7000.0" unit="kg"/>
+      <Real unit="kg" min="0.001" max="10000000.0" start="7000.0"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="r0" valueReference="52" causality="parameter" variability="fixed" description="nominal rolling radius r0">
-      <Real start="0.45" unit="m"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.45"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="wheelset[1].y_start" valueReference="53" causality="parameter" variability="fixed" description="initial value of wheelset[1].y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="wheelset[1].psi_start" valueReference="54" causality="parameter" variability="fixed" description="initial value of wheelset[1].psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="wheelset[2].y_start" valueReference="55" causality="parameter" variability="fixed" description="initial value of wheelset[2].y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="wheelset[2].psi_start" valueReference="56" causality="parameter" variability="fixed" description="initial value of wheelset[2].psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="wheelset[3].y_start" valueReference="57" causality="parameter" variability="fixed" description="initial value of wheelset[3].y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="wheelset[3].psi_start" valueReference="58" causality="parameter" variability="fixed" description="initial value of wheelset[3].psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="b.y_start" valueReference="59" causality="parameter" variability="fixed" description="initial value of b.y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="b.phi_start" valueReference="60" causality="parameter" variability="fixed" description="initial value of b.phi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="b.psi_start" valueReference="61" causality="parameter" variability="fixed" description="initial value of b.psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="c.y_start" valueReference="62" causality="parameter" variability="fixed" description="initial value of c.y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="c.phi_start" valueReference="63" causality="parameter" variability="fixed" description="initial value of c.phi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="c.psi_start" valueReference="64" causality="parameter" variability="fixed" description="initial value of c.psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="d.y_start" valueReference="65" causality="parameter" variability="fixed" description="initial value of d.y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="d.phi_start" valueReference="66" causality="parameter" variability="fixed" description="initial value of d.phi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="d.psi_start" valueReference="67" causality="parameter" variability="fixed" description="initial value of d.psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="wheelset[1].y_rate_start" valueReference="68" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="wheelset[1].psi_rate_start" valueReference="69" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="wheelset[2].y_rate_start" valueReference="70" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="wheelset[2].psi_rate_start" valueReference="71" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="wheelset[3].y_rate_start" valueReference="72" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable name="wheelset[3].psi_rate_start" valueReference="73" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
     <ScalarVariable name="b.y_rate_start" valueReference="74" causality="parameter" variability="fixed" description="initial rate of change of b.y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
     <ScalarVariable name="b.phi_rate_start" valueReference="75" causality="parameter" variability="fixed" description="initial rate of change of b.phi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
     <ScalarVariable name="b.psi_rate_start" valueReference="76" causality="parameter" variability="fixed" description="initial rate of change of b.psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="c.y_rate_start" valueReference="77" causality="parameter" variability="fixed" description="initial rate of change of c.y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
     <ScalarVariable name="c.phi_rate_start" valueReference="78" causality="parameter" variability="fixed" description="initial rate of change of c.phi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="c.psi_rate_start" valueReference="79" causality="parameter" variability="fixed" description="initial rate of change of c.psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="d.y_rate_start" valueReference="80" causality="parameter" variability="fixed" description="initial rate of change of d.y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="d.phi_rate_start" valueReference="81" causality="parameter" variability="fixed" description="initial rate of change of d.phi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="d.psi_rate_start" valueReference="82" causality="parameter" variability="fixed" description="initial rate of change of d.psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable name="wheelset[1].y" valueReference="83" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 85 -->
     <ScalarVariable name="wheelset[1].psi" valueReference="84" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 86 -->
     <ScalarVariable name="wheelset[2].y" valueReference="85" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable name="wheelset[2].psi" valueReference="86" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 88 -->
     <ScalarVariable name="wheelset[3].y" valueReference="87" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 89 -->
     <ScalarVariable name="wheelset[3].psi" valueReference="88" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 90 -->
     <ScalarVariable name="b.y" valueReference="89" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="b.phi" valueReference="90" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable name="b.psi" valueReference="91" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable name="c.y" valueReference="92" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 94 -->
     <ScalarVariable name="c.phi" valueReference="93" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 95 -->
     <ScalarVariable name="c.psi" valueReference="94" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable name="d.y" valueReference="95" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable name="d.phi" valueReference="96" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 98 -->
     <ScalarVariable name="d.psi" valueReference="97" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 99 -->
     <ScalarVariable name="wheelset[1].y_rate" valueReference="98" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 100 -->
     <ScalarVariable name="wheelset[1].psi_rate" valueReference="99" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 101 -->
     <ScalarVariable name="wheelset[2].y_rate" valueReference="100" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 102 -->
     <ScalarVariable name="wheelset[2].psi_rate" valueReference="101" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 103 -->
     <ScalarVariable name="wheelset[3].y_rate" valueReference="102" causality="output" variability="continuous" description="rate of change of wheelset[3].y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 104 -->
     <ScalarVariable name="wheelset[3].psi_rate" valueReference="103" causality="output" variability="continuous" description="rate of change of wheelset[3].psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 105 -->
     <ScalarVariable name="b.y_rate" valueReference="104" causality="output" variability="continuous" description="rate of change of b.y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 106 -->
     <ScalarVariable name="b.phi_rate" valueReference="105" causality="output" variability="continuous" description="rate of change of b.phi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 107 -->
     <ScalarVariable name="b.psi_rate" valueReference="106" causality="output" variability="continuous" description="rate of change of b.psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 108 -->
     <ScalarVariable name="c.y_rate" valueReference="107" causality="output" variability="continuous" description="rate of change of c.y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 109 -->
     <ScalarVariable name="c.phi_rate" valueReference="108" causality="output" variability="continuous" description="rate of change of c.phi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable name="c.psi_rate" valueReference="109" causality="output" variability="continuous" description="rate of change of c.psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 111 -->
     <ScalarVariable name="d.y_rate" valueReference="110" causality="output" variability="continuous" description="rate of change of d.y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 112 -->
     <ScalarVariable name="d.phi_rate" valueReference="111" causality="output" variability="continuous" description="rate of change of d.phi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 113 -->
     <ScalarVariable name="d.psi_rate" valueReference="112" causality="output" variability="continuous" description="rate of change of d.psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable name="wheelset[1].ay" valueReference="113" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
@@ -539,51 +550,51 @@
     </ScalarVariable>
     <!-- index 120 -->
     <ScalarVariable name="wheelset[1].left.Fx" valueReference="119" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 121 -->
     <ScalarVariable name="wheelset[1].left.Fy" valueReference="120" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 122 -->
     <ScalarVariable name="wheelset[1].right.Fx" valueReference="121" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 123 -->
     <ScalarVariable name="wheelset[1].right.Fy" valueReference="122" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 124 -->
     <ScalarVariable name="wheelset[2].left.Fx" valueReference="123" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 125 -->
     <ScalarVariable name="wheelset[2].left.Fy" valueReference="124" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 126 -->
     <ScalarVariable name="wheelset[2].right.Fx" valueReference="125" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 127 -->
     <ScalarVariable name="wheelset[2].right.Fy" valueReference="126" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 128 -->
     <ScalarVariable name="wheelset[3].left.Fx" valueReference="127" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 129 -->
     <ScalarVariable name="wheelset[3].left.Fy" valueReference="128" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 130 -->
     <ScalarVariable name="wheelset[3].right.Fx" valueReference="129" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 131 -->
     <ScalarVariable name="wheelset[3].right.Fy" valueReference="130" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 132 -->
     <ScalarVariable name="stability.margin" valueReference="131" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
@@ -648,6 +659,7 @@
       <Unknown index="133" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="36" dependencies="15 34" dependenciesKind="dependent dependent"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
       <Unknown index="86"/>

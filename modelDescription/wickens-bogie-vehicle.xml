@@ -1,21 +1,25 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wickens-bogie-vehicle" guid="{4aa97f6a-ba92-3711-7fc5-9ca19d9fddd1}" description="Conventional bogie vehicle: car body on two bogie frames, four wheelsets, primary and secondary suspension" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wickens-bogie-vehicle" guid="{4aa97f6a-ba92-3711-7fc5-9ca19d9fddd1}" description="Conventional bogie vehicle: car body on two bogie frames, four wheelsets, primary and secondary suspension" author="railfmu" version="0.1.0" license="Apache-2.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="railfmu" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="mrad" factor="1000.0"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
     </Unit>
     <Unit name="N.m2">
       <BaseUnit kg="1" m="3" s="-2"/>
@@ -37,12 +41,14 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="mrad/s" factor="1000.0"/>
     </Unit>
     <Unit name="1/m">
       <BaseUnit m="-1"/>
@@ -53,465 +59,470 @@
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusError" description="the reason of every call that returns fmi2Warning, fmi2Discard or fmi2Error (always logged)"/>
-    <Category name="logEvents" description="instantiation, initialisation, termination, resets and FMU-state restores"/>
-    <Category name="logAll" description="every call with its main arguments (implies the other categories)"/>
+    <Category name="logStatusError" description="the reason of every call that returns fmi2Discard or fmi2Error (always logged)"/>
+    <Category name="logStatusWarning" description="the reason of every call that returns fmi2Warning (always logged)"/>
+    <Category name="logEvents" description="instantiation, initialisation, termination, resets and FMU-state restores (on with loggingOn)"/>
+    <Category name="logCalls" description="every call with its main arguments: the call trace (only when asked for by name, by logAll, or with no categories)"/>
+    <Category name="logAll" description="every category at once"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="V" valueReference="0" causality="input" variability="continuous" description="forward speed (magnitude, within min and max), e.g. from a longitudinal train model; held over each step; the linear matrices are rebuilt when it changes, the nonlinear model keeps the wheelsets&apos; spin">
-      <Real start="30.0" unit="m/s" min="0.1" max="500.0"/>
+      <Real unit="m/s" displayUnit="km/h" min="0.1" max="500.0" start="30.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="track.y0" valueReference="1" causality="input" variability="continuous" description="lateral alignment of the track centreline under the leading wheelset; trailing wheelsets see it delayed by their distance">
-      <Real start="0.0" unit="m" min="-1.0" max="1.0"/>
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="track.curvature" valueReference="2" causality="input" variability="continuous" description="track curvature, positive for a curve towards +y (left)">
-      <Real start="0.0" unit="1/m" min="-0.1" max="0.1"/>
+      <Real unit="1/m" min="-0.1" max="0.1" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="track.cant" valueReference="3" causality="input" variability="continuous" description="track cant angle, positive raising the right (outer, for a left curve) rail">
-      <Real start="0.0" unit="rad" min="-0.25" max="0.25"/>
+      <Real unit="rad" displayUnit="mrad" min="-0.25" max="0.25" start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="wheelset[1].steer_torque" valueReference="4" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
+      <Real unit="N.m" displayUnit="kN.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="wheelset[2].steer_torque" valueReference="5" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
+      <Real unit="N.m" displayUnit="kN.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="wheelset[3].steer_torque" valueReference="6" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
+      <Real unit="N.m" displayUnit="kN.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="wheelset[4].steer_torque" valueReference="7" causality="input" variability="continuous" description="yaw torque applied to the wheelset (active steering), positive turning the front towards +y">
-      <Real start="0.0" unit="N.m" min="-1000000.0" max="1000000.0"/>
+      <Real unit="N.m" displayUnit="kN.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="I" valueReference="8" causality="parameter" variability="fixed" description="wheelset yaw inertia I (Table 7.1)">
-      <Real start="700.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="1e-6" max="10000000000.0" start="700.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="Ixb" valueReference="9" causality="parameter" variability="fixed" description="car body roll inertia Ixb (chosen)">
-      <Real start="50000.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="1e-6" max="10000000000.0" start="50000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="Ixf" valueReference="10" causality="parameter" variability="fixed" description="bogie frame roll inertia Ixf (chosen)">
-      <Real start="1600.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="1e-6" max="10000000000.0" start="1600.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="Iy" valueReference="11" causality="parameter" variability="fixed" description="wheelset spin inertia Iy (Table 7.1)">
-      <Real start="250.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="0.0" max="10000000000.0" start="250.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="Izb" valueReference="12" causality="parameter" variability="fixed" description="car body yaw inertia Izb (chosen: a 24 m body)">
-      <Real start="1800000.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="1e-6" max="10000000000.0" start="1800000.0"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="Izf" valueReference="13" causality="parameter" variability="fixed" description="bogie frame yaw inertia Izf (chosen)">
-      <Real start="2500.0" unit="kg.m2"/>
+      <Real unit="kg.m2" min="1e-6" max="10000000000.0" start="2500.0"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="W" valueReference="14" causality="parameter" variability="fixed" description="axle load W = (mb + 2 mf + 4 m) g / 4 (100.55 kN, the load of Table 7.1&apos;s creep coefficients)">
-      <Real start="100552.5" unit="N"/>
+    <ScalarVariable name="W" valueReference="14" causality="calculatedParameter" variability="fixed" initial="calculated" description="axle load W = (mb + 2 mf + 4 m) g / 4 (100.55 kN, the load of Table 7.1&apos;s creep coefficients); calculated: (mb + 2*mf + 4*m)*9.81/4 (follows the parameters it names; cannot be set)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="c" valueReference="15" causality="parameter" variability="fixed" description="semi-distance between the bogie centres c (chosen)">
-      <Real start="9.5" unit="m"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="9.5"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="cphi1" valueReference="16" causality="parameter" variability="fixed" description="primary roll damping per wheelset cφ1 = 2 cz b² (chosen: cz = 5 kNs/m)">
-      <Real start="10000.0" unit="N.m.s/rad"/>
+      <Real unit="N.m.s/rad" min="0.0" max="100000000000.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="cphi2" valueReference="17" causality="parameter" variability="fixed" description="secondary roll damping per bogie cφ2 (chosen)">
-      <Real start="40000.0" unit="N.m.s/rad"/>
+      <Real unit="N.m.s/rad" min="0.0" max="100000000000.0" start="40000.0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="cpsi1" valueReference="18" causality="parameter" variability="fixed" description="primary yaw damping per wheelset cψ1">
-      <Real start="0.0" unit="N.m.s/rad"/>
+      <Real unit="N.m.s/rad" min="0.0" max="100000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="cpsi2" valueReference="19" causality="parameter" variability="fixed" description="secondary yaw damping per bogie cψ2, the yaw dampers as pure viscous (chosen; see the header)">
-      <Real start="400000.0" unit="N.m.s/rad"/>
+      <Real unit="N.m.s/rad" min="0.0" max="100000000000.0" start="400000.0"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="cy1" valueReference="20" causality="parameter" variability="fixed" description="primary lateral damping per wheelset cy1">
-      <Real start="0.0" unit="N.s/m"/>
+      <Real unit="N.s/m" min="0.0" max="100000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="cy2" valueReference="21" causality="parameter" variability="fixed" description="secondary lateral damping per bogie cy2 (chosen)">
-      <Real start="30000.0" unit="N.s/m"/>
+      <Real unit="N.s/m" min="0.0" max="100000000000.0" start="30000.0"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="delta0" valueReference="22" causality="parameter" variability="fixed" description="contact angle at central position δ0 (Fig 2.2 profile)">
-      <Real start="0.0493" unit="rad"/>
+      <Real unit="rad" min="-1.5" max="1.5" start="0.0493"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="epsilon" valueReference="23" causality="parameter" variability="fixed" description="contact angle parameter ε (Fig 2.2 profile)">
-      <Real start="6.423"/>
+      <Real unit="1" min="-1000.0" max="1000.0" start="6.423"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="f11" valueReference="24" causality="parameter" variability="fixed" description="longitudinal creep coefficient f11 (Table 7.1)">
-      <Real start="8830000.0" unit="N"/>
+      <Real unit="N" min="0.0" max="100000000000.0" start="8830000.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="f22" valueReference="25" causality="parameter" variability="fixed" description="lateral creep coefficient f22 (Table 7.1)">
-      <Real start="8060000.0" unit="N"/>
+      <Real unit="N" min="0.0" max="100000000000.0" start="8060000.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="f23" valueReference="26" causality="parameter" variability="fixed" description="lateral/spin creep coefficient f23 (Table 7.1)">
-      <Real start="17700.0" unit="N.m"/>
+      <Real unit="N.m" min="-100000000000.0" max="100000000000.0" start="17700.0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="f33" valueReference="27" causality="parameter" variability="fixed" description="spin creep coefficient f33 (not printed in the book; chosen; unused by the linear model)">
-      <Real start="20.0" unit="N.m2"/>
+      <Real unit="N.m2" min="0.0" max="100000000000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="h" valueReference="28" causality="parameter" variability="fixed" description="bogie semi-wheelbase h (chosen)">
-      <Real start="1.25" unit="m"/>
+      <Real unit="m" start="1.25"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="hb" valueReference="29" causality="parameter" variability="fixed" description="height of the car body&apos;s centre of mass above the rail (chosen)">
-      <Real start="1.8" unit="m"/>
+      <Real unit="m" start="1.8"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="hf" valueReference="30" causality="parameter" variability="fixed" description="height of the bogie frame&apos;s centre of mass above the rail (chosen)">
-      <Real start="0.6" unit="m"/>
+      <Real unit="m" start="0.6"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="hp" valueReference="31" causality="parameter" variability="fixed" description="height of the primary lateral suspension above the rail: the axle centre">
-      <Real start="0.45" unit="m"/>
+    <ScalarVariable name="hp" valueReference="31" causality="calculatedParameter" variability="fixed" initial="calculated" description="height of the primary lateral suspension above the rail: the axle centre; calculated: r0 (follows the parameters it names; cannot be set)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="hs" valueReference="32" causality="parameter" variability="fixed" description="height of the secondary suspension above the rail (chosen)">
-      <Real start="0.85" unit="m"/>
+      <Real unit="m" start="0.85"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="kphi1" valueReference="33" causality="parameter" variability="fixed" description="primary roll stiffness per wheelset kφ1 = 2 kz b² (chosen: kz = 0.6 MN/m, b = 1 m)">
-      <Real start="1200000.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" min="0.0" max="1000000000000000.0" start="1200000.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="kphi2" valueReference="34" causality="parameter" variability="fixed" description="secondary roll stiffness per bogie kφ2 = 2 kz b² (chosen: kz = 0.4 MN/m, b = 1 m)">
-      <Real start="800000.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" min="0.0" max="1000000000000000.0" start="800000.0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="kpsi1" valueReference="35" causality="parameter" variability="fixed" description="primary yaw stiffness per wheelset kψ1 = 2 kx b² (chosen: kx = 5 MN/m per axlebox, b = 1 m)">
-      <Real start="10000000.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" min="0.0" max="1000000000000000.0" start="10000000.0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="kpsi2" valueReference="36" causality="parameter" variability="fixed" description="secondary yaw stiffness per bogie kψ2 = 2 kx b² (chosen: 0.15 MN/m per side, b = 1 m)">
-      <Real start="300000.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" min="0.0" max="1000000000000000.0" start="300000.0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="ky1" valueReference="37" causality="parameter" variability="fixed" description="primary lateral stiffness per wheelset ky1 (chosen)">
-      <Real start="5000000.0" unit="N/m"/>
+      <Real unit="N/m" min="0.0" max="1000000000000000.0" start="5000000.0"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="ky2" valueReference="38" causality="parameter" variability="fixed" description="secondary lateral stiffness per bogie ky2 (chosen: 0.15 MN/m per side)">
-      <Real start="300000.0" unit="N/m"/>
+      <Real unit="N/m" min="0.0" max="1000000000000000.0" start="300000.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="l" valueReference="39" causality="parameter" variability="fixed" description="half the distance between contact points l">
-      <Real start="0.7452" unit="m"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.7452"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="lambda" valueReference="40" causality="parameter" variability="fixed" description="conicity λ (the value fitted to Table 7.2)">
-      <Real start="0.1143"/>
+      <Real unit="1" min="-1000.0" max="1000.0" start="0.1143"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="m" valueReference="41" causality="parameter" variability="fixed" description="wheelset mass m (Table 7.1)">
-      <Real start="1250.0" unit="kg"/>
+      <Real unit="kg" min="0.001" max="10000000.0" start="1250.0"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="mb" valueReference="42" causality="parameter" variability="fixed" description="car body mass mb (chosen)">
-      <Real start="31000.0" unit="kg"/>
+      <Real unit="kg" min="0.001" max="10000000.0" start="31000.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="mf" valueReference="43" causality="parameter" variability="fixed" description="bogie frame mass mf (chosen)">
-      <Real start="2500.0" unit="kg"/>
+      <Real unit="kg" min="0.001" max="10000000.0" start="2500.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="r0" valueReference="44" causality="parameter" variability="fixed" description="nominal rolling radius r0">
-      <Real start="0.45" unit="m"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.45"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="wheelset[1].y_start" valueReference="45" causality="parameter" variability="fixed" description="initial value of wheelset[1].y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="wheelset[1].psi_start" valueReference="46" causality="parameter" variability="fixed" description="initial value of wheelset[1].psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="wheelset[2].y_start" valueReference="47" causality="parameter" variability="fixed" description="initial value of wheelset[2].y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="wheelset[2].psi_start" valueReference="48" causality="parameter" variability="fixed" description="initial value of wheelset[2].psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="wheelset[3].y_start" valueReference="49" causality="parameter" variability="fixed" description="initial value of wheelset[3].y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="wheelset[3].psi_start" valueReference="50" causality="parameter" variability="fixed" description="initial value of wheelset[3].psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="wheelset[4].y_start" valueReference="51" causality="parameter" variability="fixed" description="initial value of wheelset[4].y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="wheelset[4].psi_start" valueReference="52" causality="parameter" variability="fixed" description="initial value of wheelset[4].psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="body.y_start" valueReference="53" causality="parameter" variability="fixed" description="initial value of body.y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="body.phi_start" valueReference="54" causality="parameter" variability="fixed" description="initial value of body.phi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="body.psi_start" valueReference="55" causality="parameter" variability="fixed" description="initial value of body.psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="f1.y_start" valueReference="56" causality="parameter" variability="fixed" description="initial value of f1.y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="f1.phi_start" valueReference="57" causality="parameter" variability="fixed" description="initial value of f1.phi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="f1.psi_start" valueReference="58" causality="parameter" variability="fixed" description="initial value of f1.psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="f2.y_start" valueReference="59" causality="parameter" variability="fixed" description="initial value of f2.y">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="f2.phi_start" valueReference="60" causality="parameter" variability="fixed" description="initial value of f2.phi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="f2.psi_start" valueReference="61" causality="parameter" variability="fixed" description="initial value of f2.psi">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="wheelset[1].y_rate_start" valueReference="62" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="wheelset[1].psi_rate_start" valueReference="63" causality="parameter" variability="fixed" description="initial rate of change of wheelset[1].psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="wheelset[2].y_rate_start" valueReference="64" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="wheelset[2].psi_rate_start" valueReference="65" causality="parameter" variability="fixed" description="initial rate of change of wheelset[2].psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="wheelset[3].y_rate_start" valueReference="66" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="wheelset[3].psi_rate_start" valueReference="67" causality="parameter" variability="fixed" description="initial rate of change of wheelset[3].psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="wheelset[4].y_rate_start" valueReference="68" causality="parameter" variability="fixed" description="initial rate of change of wheelset[4].y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="wheelset[4].psi_rate_start" valueReference="69" causality="parameter" variability="fixed" description="initial rate of change of wheelset[4].psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="body.y_rate_start" valueReference="70" causality="parameter" variability="fixed" description="initial rate of change of body.y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="body.phi_rate_start" valueReference="71" causality="parameter" variability="fixed" description="initial rate of change of body.phi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="body.psi_rate_start" valueReference="72" causality="parameter" variability="fixed" description="initial rate of change of body.psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable name="f1.y_rate_start" valueReference="73" causality="parameter" variability="fixed" description="initial rate of change of f1.y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
     <ScalarVariable name="f1.phi_rate_start" valueReference="74" causality="parameter" variability="fixed" description="initial rate of change of f1.phi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
     <ScalarVariable name="f1.psi_rate_start" valueReference="75" causality="parameter" variability="fixed" description="initial rate of change of f1.psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
     <ScalarVariable name="f2.y_rate_start" valueReference="76" causality="parameter" variability="fixed" description="initial rate of change of f2.y">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="f2.phi_rate_start" valueReference="77" causality="parameter" variability="fixed" description="initial rate of change of f2.phi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
     <ScalarVariable name="f2.psi_rate_start" valueReference="78" causality="parameter" variability="fixed" description="initial rate of change of f2.psi">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="wheelset[1].y" valueReference="79" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="wheelset[1].psi" valueReference="80" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="wheelset[2].y" valueReference="81" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="wheelset[2].psi" valueReference="82" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable name="wheelset[3].y" valueReference="83" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 85 -->
     <ScalarVariable name="wheelset[3].psi" valueReference="84" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 86 -->
     <ScalarVariable name="wheelset[4].y" valueReference="85" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable name="wheelset[4].psi" valueReference="86" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 88 -->
     <ScalarVariable name="body.y" valueReference="87" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 89 -->
     <ScalarVariable name="body.phi" valueReference="88" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 90 -->
     <ScalarVariable name="body.psi" valueReference="89" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="f1.y" valueReference="90" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable name="f1.phi" valueReference="91" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable name="f1.psi" valueReference="92" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 94 -->
     <ScalarVariable name="f2.y" valueReference="93" causality="output" variability="continuous" description="lateral displacement from the track centreline">
-      <Real unit="m"/>
+      <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 95 -->
     <ScalarVariable name="f2.phi" valueReference="94" causality="output" variability="continuous" description="roll angle">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable name="f2.psi" valueReference="95" causality="output" variability="continuous" description="yaw angle from the local track tangent">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="mrad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable name="wheelset[1].y_rate" valueReference="96" causality="output" variability="continuous" description="rate of change of wheelset[1].y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 98 -->
     <ScalarVariable name="wheelset[1].psi_rate" valueReference="97" causality="output" variability="continuous" description="rate of change of wheelset[1].psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 99 -->
     <ScalarVariable name="wheelset[2].y_rate" valueReference="98" causality="output" variability="continuous" description="rate of change of wheelset[2].y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 100 -->
     <ScalarVariable name="wheelset[2].psi_rate" valueReference="99" causality="output" variability="continuous" description="rate of change of wheelset[2].psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 101 -->
     <ScalarVariable name="wheelset[3].y_rate" valueReference="100" causality="output" variability="continuous" description="rate of change of wheelset[3].y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 102 -->
     <ScalarVariable name="wheelset[3].psi_rate" valueReference="101" causality="output" variability="continuous" description="rate of change of wheelset[3].psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 103 -->
     <ScalarVariable name="wheelset[4].y_rate" valueReference="102" causality="output" variability="continuous" description="rate of change of wheelset[4].y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 104 -->
     <ScalarVariable name="wheelset[4].psi_rate" valueReference="103" causality="output" variability="continuous" description="rate of change of wheelset[4].psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 105 -->
     <ScalarVariable name="body.y_rate" valueReference="104" causality="output" variability="continuous" description="rate of change of body.y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 106 -->
     <ScalarVariable name="body.phi_rate" valueReference="105" causality="output" variability="continuous" description="rate of change of body.phi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 107 -->
     <ScalarVariable name="body.psi_rate" valueReference="106" causality="output" variability="continuous" description="rate of change of body.psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 108 -->
     <ScalarVariable name="f1.y_rate" valueReference="107" causality="output" variability="continuous" description="rate of change of f1.y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 109 -->
     <ScalarVariable name="f1.phi_rate" valueReference="108" causality="output" variability="continuous" description="rate of change of f1.phi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable name="f1.psi_rate" valueReference="109" causality="output" variability="continuous" description="rate of change of f1.psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 111 -->
     <ScalarVariable name="f2.y_rate" valueReference="110" causality="output" variability="continuous" description="rate of change of f2.y">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 112 -->
     <ScalarVariable name="f2.phi_rate" valueReference="111" causality="output" variability="continuous" description="rate of change of f2.phi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 113 -->
     <ScalarVariable name="f2.psi_rate" valueReference="112" causality="output" variability="continuous" description="rate of change of f2.psi">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="mrad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable name="wheelset[1].ay" valueReference="113" causality="output" variability="continuous" description="lateral acceleration of wheelset[1].y in the track plane, positive towards +y: d2y/dt2 + V^2*kappa - g*cant (the acceleration relative to the design track, plus the centripetal part, less the part balanced by cant: the uncompensated lateral acceleration; kappa and cant under the vehicle&apos;s centre, g = 9.81 m/s2)">
@@ -543,67 +554,67 @@
     </ScalarVariable>
     <!-- index 121 -->
     <ScalarVariable name="wheelset[1].left.Fx" valueReference="120" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 122 -->
     <ScalarVariable name="wheelset[1].left.Fy" valueReference="121" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 123 -->
     <ScalarVariable name="wheelset[1].right.Fx" valueReference="122" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 124 -->
     <ScalarVariable name="wheelset[1].right.Fy" valueReference="123" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 125 -->
     <ScalarVariable name="wheelset[2].left.Fx" valueReference="124" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 126 -->
     <ScalarVariable name="wheelset[2].left.Fy" valueReference="125" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 127 -->
     <ScalarVariable name="wheelset[2].right.Fx" valueReference="126" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 128 -->
     <ScalarVariable name="wheelset[2].right.Fy" valueReference="127" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 129 -->
     <ScalarVariable name="wheelset[3].left.Fx" valueReference="128" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 130 -->
     <ScalarVariable name="wheelset[3].left.Fy" valueReference="129" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 131 -->
     <ScalarVariable name="wheelset[3].right.Fx" valueReference="130" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 132 -->
     <ScalarVariable name="wheelset[3].right.Fy" valueReference="131" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 133 -->
     <ScalarVariable name="wheelset[4].left.Fx" valueReference="132" causality="output" variability="continuous" description="longitudinal creep force on the left wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 134 -->
     <ScalarVariable name="wheelset[4].left.Fy" valueReference="133" causality="output" variability="continuous" description="lateral creep force on the left wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 135 -->
     <ScalarVariable name="wheelset[4].right.Fx" valueReference="134" causality="output" variability="continuous" description="longitudinal creep force on the right wheel (linear Kalker, −f11·ξx), positive towards the vehicle&apos;s front; 0 with independently rotating wheels">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 136 -->
     <ScalarVariable name="wheelset[4].right.Fy" valueReference="135" causality="output" variability="continuous" description="lateral creep force on the right wheel (linear Kalker, −f22·ξy − f23·ω), positive towards +y; the spin ω is that of the whole contact angle δ0 ± ε·y/l, so the wheel carries ±f23·δ0/r0 towards its field side even when central (it cancels between the wheels); without the normal force&apos;s lateral component">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 137 -->
     <ScalarVariable name="stability.margin" valueReference="136" causality="output" variability="continuous" description="real part of the least-damped eigenvalue of the linear vehicle at the current speed (&gt; 0: unstable)">
@@ -677,6 +688,8 @@
       <Unknown index="138" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="15" dependencies="42 43 44" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="32" dependencies="45" dependenciesKind="dependent"/>
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>

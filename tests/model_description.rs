@@ -33,8 +33,9 @@ fn committed_model_descriptions_are_fresh() {
 
 /// Reads back the XML and checks the rules of FMI 2.0 that fmpy's schema
 /// validation does not: ModelStructure/Outputs lists exactly the outputs by
-/// 1-based index, in order; every unit used is defined; inputs and
-/// parameters have start values and outputs have none; only Reals are
+/// 1-based index, in order; every Real has a unit and every unit used is
+/// defined; inputs and independent parameters have start values, outputs
+/// and calculated parameters have none; only Reals are
 /// "continuous" (FMI 2.0 §2.2.7) and a Boolean has no unit.
 #[test]
 fn model_structure_lists_exactly_the_outputs() {
@@ -62,10 +63,10 @@ fn model_structure_lists_exactly_the_outputs() {
                         }
                         "Real" => {
                             let has_start = attr("start").is_some();
-                            assert_eq!(has_start, causality != "output", "{name}: variable {index} start value");
-                            if let Some(u) = attr("unit") {
-                                used.push(u);
-                            }
+                            let calculated = causality == "output" || causality == "calculatedParameter";
+                            assert_eq!(has_start, !calculated, "{name}: variable {index} start value");
+                            // Every Real names its unit ("1": dimensionless).
+                            used.push(attr("unit").unwrap_or_else(|| panic!("{name}: variable {index} has no unit")));
                         }
                         "Boolean" => {
                             assert_eq!(attr("start").is_some(), causality != "output", "{name}: variable {index} start value");
@@ -228,4 +229,117 @@ fn declared_dependencies_cover_the_measured_feedthrough() {
         eprintln!("{name}: {checked} measured output–input dependencies, all declared");
         assert!(checked > 20, "{name}: the perturbations move outputs ({checked})");
     }
+}
+
+/// The `<ScalarVariable …>…</ScalarVariable>` blocks of `xml`, in order.
+fn blocks(xml: &str) -> Vec<&str> {
+    xml.split("<ScalarVariable ").skip(1).map(|b| b.split("</ScalarVariable>").next().unwrap()).collect()
+}
+
+/// The value of attribute `key` in `text` (the first occurrence).
+fn attr<'a>(text: &'a str, key: &str) -> Option<&'a str> {
+    text.split(&format!(" {key}=\"")).nth(1).and_then(|s| s.split('"').next())
+}
+
+/// The manchester coach's parameters written as formulas of others in its
+/// vehicle file (read here from the TOML, independently of the exporter)
+/// are exactly its calculatedParameters: variability fixed, initial
+/// calculated, no start, listed in InitialUnknowns with the independent
+/// parameters their formula names as dependencies.
+#[test]
+fn formula_parameters_are_calculated_parameters() {
+    let desc = vehicle::load("manchester-coach").unwrap();
+    let xml = export::model_description_of(&desc).unwrap();
+    let blocks = blocks(&xml);
+    let index_of = |n: &str| 1 + blocks.iter().position(|b| b.starts_with(&format!("name=\"{n}\""))).unwrap();
+    // From the file itself: a parameter whose value is a string naming a
+    // letter-started token other than a number.
+    let toml: toml::Value = toml::from_str(vehicle::builtin::get("manchester-coach").unwrap()).unwrap();
+    let params = toml["parameters"].as_table().unwrap();
+    let tokens = |s: &str| -> Vec<String> {
+        s.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .filter(|t| t.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_'))
+            .map(str::to_string)
+            .collect()
+    };
+    let mut formulas = Vec::new();
+    for (name, p) in params {
+        if let Some(f) = p["value"].as_str()
+            && !tokens(f).is_empty()
+        {
+            formulas.push((name.clone(), f.to_string()));
+        }
+    }
+    assert!(formulas.len() >= 8, "the coach has about ten formula parameters: {formulas:?}");
+    let initial = xml.split("<InitialUnknowns>").nth(1).unwrap().split("</InitialUnknowns>").next().unwrap();
+    for b in &blocks {
+        let name = attr(b, "name").unwrap_or_else(|| b.split('"').nth(1).unwrap());
+        let formula = formulas.iter().find(|(n, _)| n == name);
+        let causality = attr(b, "causality").unwrap();
+        if let Some((_, f)) = formula {
+            assert_eq!(causality, "calculatedParameter", "{name} = {f}");
+            assert_eq!(attr(b, "variability"), Some("fixed"), "{name}");
+            assert_eq!(attr(b, "initial"), Some("calculated"), "{name}");
+            assert!(attr(b, "start").is_none(), "{name}: a calculated parameter has no start");
+            assert!(b.contains(f.as_str()), "{name}: the description names the formula {f}");
+            let line = initial
+                .lines()
+                .find(|l| l.contains(&format!("index=\"{}\"", index_of(name))))
+                .unwrap_or_else(|| panic!("{name} in InitialUnknowns"));
+            let deps: Vec<usize> = attr(line, "dependencies").unwrap().split_whitespace().map(|d| d.parse().unwrap()).collect();
+            assert!(!deps.is_empty(), "{name}");
+            for d in deps {
+                let source = blocks[d - 1];
+                assert_eq!(attr(source, "causality"), Some("parameter"), "{name} depends on an independent parameter");
+            }
+        } else if b.contains("variability=\"fixed\"") && causality != "parameter" {
+            panic!("{name}: {causality} without a formula");
+        }
+    }
+}
+
+/// The root carries the metadata: the project's defaults without a
+/// `[metadata]` table, the vehicle file's values with one.
+#[test]
+fn metadata_comes_from_the_vehicle_file_or_the_project() {
+    let mut desc = vehicle::load("wickens-wheelset").unwrap();
+    let root = |xml: &str| xml.split("<fmiModelDescription ").nth(1).unwrap().split('>').next().unwrap().to_string();
+    let r = root(&export::model_description_of(&desc).unwrap());
+    assert_eq!(attr(&r, "author"), Some("railfmu"));
+    assert_eq!(attr(&r, "license"), Some("Apache-2.0"));
+    assert_eq!(attr(&r, "version"), Some(env!("CARGO_PKG_VERSION")));
+    assert_eq!(attr(&r, "copyright"), None);
+    let text = format!(
+        "{}\n[metadata]\nversion = \"2.1\"\nauthor = \"Bogie group\"\ncopyright = \"(c) 2026 Example Rail\"\nlicense = \"CC-BY-4.0\"\n",
+        desc.to_toml()
+    );
+    desc = vehicle::Description::from_toml(&text, "metadata test").unwrap();
+    let r = root(&export::model_description_of(&desc).unwrap());
+    assert_eq!(
+        [attr(&r, "version"), attr(&r, "author"), attr(&r, "copyright"), attr(&r, "license")],
+        [Some("2.1"), Some("Bogie group"), Some("(c) 2026 Example Rail"), Some("CC-BY-4.0")]
+    );
+    // An unknown field is refused with its name.
+    let bad = text.replace("author =", "writer =");
+    let e = vehicle::Description::from_toml(&bad, "metadata test").unwrap_err().to_string();
+    assert!(e.contains("writer"), "{e}");
+}
+
+/// Display units: each declared where its unit is used, with the factor of
+/// its definition (1 m = 1000 mm, 1 m/s = 3.6 km/h, 1 N = 0.001 kN, 1 rad =
+/// 1000 mrad); V is shown in km/h and the lateral displacements in mm.
+#[test]
+fn display_units_have_their_factors() {
+    let xml = export::model_description_of(&vehicle::load("manchester-coach").unwrap()).unwrap();
+    for (unit, display, factor) in [("m", "mm", 1000.0), ("m/s", "km/h", 3.6), ("N", "kN", 0.001), ("rad", "mrad", 1000.0)] {
+        let block = xml.split(&format!("<Unit name=\"{unit}\">")).nth(1).unwrap().split("</Unit>").next().unwrap();
+        let d = block.split("<DisplayUnit ").nth(1).unwrap_or_else(|| panic!("{unit} has no display unit"));
+        assert_eq!(attr(&format!(" {d}"), "name"), Some(display));
+        let f: f64 = attr(&format!(" {d}"), "factor").unwrap().parse().unwrap();
+        assert_eq!(f, factor, "{unit} → {display}");
+    }
+    let b = blocks(&xml);
+    let of = |n: &str| *b.iter().find(|x| x.starts_with(&format!("name=\"{n}\""))).unwrap();
+    assert_eq!(attr(of("V"), "displayUnit"), Some("km/h"));
+    assert_eq!(attr(of("wheelset[1].y"), "displayUnit"), Some("mm"));
 }

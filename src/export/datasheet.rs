@@ -16,7 +16,7 @@
 //!
 //! [`documentation_html`]: super::documentation_html
 
-use super::model_description::MODEL_IDENTIFIER;
+use super::model_description::{MODEL_IDENTIFIER, declared_unit};
 use crate::simulation::variables::is_nonlinear;
 use crate::simulation::{Causality, DIVERGENCE_LIMIT, VarType, Variability, Variable};
 use crate::track::{Section, SectionSpec, SynthesisOptions, TrackSpec};
@@ -35,14 +35,15 @@ pub struct VariableRow {
     pub var_type: String,
     /// Value reference.
     pub value_reference: u32,
-    /// `parameter`, `input` or `output`.
+    /// `parameter`, `calculatedParameter`, `input` or `output`.
     pub causality: String,
     /// `fixed`, `tunable`, `continuous` or (a Boolean output) `discrete`, as in modelDescription.xml.
     pub variability: String,
     /// SI unit; `1` for a dimensionless Real, empty for a Boolean (FMI
     /// gives a Boolean no unit).
     pub unit: String,
-    /// Start value, where FMI gives one (parameters and inputs); a Boolean's
+    /// Start value, where FMI gives one (independent parameters and
+    /// inputs; none for a calculated parameter or an output); a Boolean's
     /// as 1 (true) or 0 (false).
     pub start: Option<f64>,
     /// What it is, with its sign convention.
@@ -55,16 +56,15 @@ impl VariableRow {
         VariableRow {
             index,
             name: v.name.clone(),
-            var_type: type_name(v.var_type).into(),
+            var_type: v.var_type.fmi_name().into(),
             value_reference: v.vr,
-            causality: causality_name(v.causality).into(),
+            causality: v.causality.fmi_name().into(),
             variability: v.fmi_variability().into(),
             unit: match v.var_type {
                 VarType::Boolean => String::new(),
-                VarType::Real if v.unit.is_empty() => "1".into(),
-                VarType::Real => v.unit.clone(),
+                VarType::Real => declared_unit(v).into(),
             },
-            start: v.start,
+            start: v.declared_start(),
             description: v.description.clone(),
         }
     }
@@ -77,32 +77,6 @@ impl VariableRow {
             (Some(s), "Boolean") => if s != 0.0 { "true" } else { "false" }.into(),
             (Some(s), _) => num(s),
         }
-    }
-}
-
-/// FMI's name of a value type (the element inside a ScalarVariable).
-pub fn type_name(t: VarType) -> &'static str {
-    match t {
-        VarType::Real => "Real",
-        VarType::Boolean => "Boolean",
-    }
-}
-
-/// FMI's name of a causality.
-pub fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-    }
-}
-
-/// FMI's name of a variability.
-pub fn variability_name(v: Variability) -> &'static str {
-    match v {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Continuous => "continuous",
     }
 }
 
@@ -330,8 +304,10 @@ fn serde_plain<T: Serialize>(v: &T) -> String {
 /// Number of variables by causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
 pub struct Counts {
-    /// Parameters.
+    /// Parameters, independent and calculated.
     pub parameters: usize,
+    /// Of those, the calculated parameters (formulas of the others).
+    pub calculated: usize,
     /// Inputs.
     pub inputs: usize,
     /// Outputs.
@@ -344,7 +320,8 @@ impl Counts {
     /// Counts the causalities of `rows`.
     pub fn of(rows: &[VariableRow]) -> Counts {
         let n = |c: &str| rows.iter().filter(|r| r.causality == c).count();
-        Counts { parameters: n("parameter"), inputs: n("input"), outputs: n("output"), total: rows.len() }
+        let calculated = n("calculatedParameter");
+        Counts { parameters: n("parameter") + calculated, calculated, inputs: n("input"), outputs: n("output"), total: rows.len() }
     }
 }
 
@@ -529,7 +506,9 @@ impl Datasheet {
         s.push_str("\nParameters\n");
         s.push_str(&table_text(
             &["#", "name", "type", "variability", "unit", "start", "description"],
-            self.rows("parameter")
+            self.variables
+                .iter()
+                .filter(|r| matches!(r.causality.as_str(), "parameter" | "calculatedParameter"))
                 .map(|r| {
                     vec![
                         r.index.to_string(),

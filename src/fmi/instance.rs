@@ -18,8 +18,8 @@ use super::types::{
     fmi2StatusKind, fmi2Terminated, fmi2True, fmi2Type,
 };
 use super::uri::{UriError, file_uri_to_path};
-use crate::simulation::{Causality, SimError, Simulation, StepOutcome, VarType, Variability, Variable};
-use crate::vehicle::{Description, RESOURCE_FILE, VehicleError};
+use crate::simulation::{Causality, Role, SimError, Simulation, StepOutcome, VarType, Variability, Variable};
+use crate::vehicle::{Description, Params, RESOURCE_FILE, Value, VehicleError};
 use std::ffi::CStr;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
@@ -194,7 +194,7 @@ pub struct InstantiateArgs<'a> {
 impl Instance {
     /// Creates an instance, or logs why not and returns None.
     pub fn instantiate(mut log: Logger, args: InstantiateArgs<'_>) -> Option<Box<Instance>> {
-        log.categories = if args.logging_on { Categories::all() } else { Categories::none() };
+        log.categories = if args.logging_on { Categories::default_on() } else { Categories::none() };
         let built =
             catch_unwind(AssertUnwindSafe(|| Instance::build(&args))).unwrap_or_else(|p| Err(InstantiateError::Panic(panic_message(p))));
         match built {
@@ -326,8 +326,8 @@ impl Instance {
     }
 
     fn trace(&self, message: impl FnOnce() -> String) {
-        if self.log.enabled(Category::All, fmi2OK) {
-            self.log.log(fmi2OK, Category::All, &message());
+        if self.log.enabled(Category::Calls, fmi2OK) {
+            self.log.log(fmi2OK, Category::Calls, &message());
         }
     }
 
@@ -403,10 +403,10 @@ impl Instance {
     /// The variable of type `ty` with value reference `vr`; an error naming
     /// the variable and its type when `vr` belongs to another type.
     fn typed_variable(&self, vr: u32, ty: VarType) -> Result<&Variable, FmiError> {
-        let asked = type_name(ty);
+        let asked = ty.fmi_name();
         match self.sim.variables().get(vr as usize) {
             Some(v) if v.var_type == ty => Ok(v),
-            Some(v) => Err(FmiError::WrongType { vr, name: v.name.clone(), actual: type_name(v.var_type), asked }),
+            Some(v) => Err(FmiError::WrongType { vr, name: v.name.clone(), actual: v.var_type.fmi_name(), asked }),
             None => Err(FmiError::UnknownReference { vr, ty: asked }),
         }
     }
@@ -421,9 +421,43 @@ impl Instance {
             self.real_variable(vr)?;
         }
         for (&vr, value) in vrs.iter().zip(values) {
-            *value = self.sim.get_real(vr)?;
+            *value = match self.sim.variables()[vr as usize].causality {
+                Causality::CalculatedParameter if !self.sim.is_initialized() => self.calculated_value(vr)?,
+                _ => self.sim.get_real(vr)?,
+            };
         }
         Ok(fmi2OK)
+    }
+
+    /// The value of calculated parameter `vr`: its formula evaluated with
+    /// the values the independent parameters have now. (Before
+    /// fmi2ExitInitializationMode the simulation still holds the values of
+    /// its last build; from then on, when no parameter can change, the two
+    /// agree.)
+    fn calculated_value(&mut self, vr: u32) -> Result<f64, FmiError> {
+        let params: Vec<(String, Option<String>, u32)> = self
+            .sim
+            .variables()
+            .iter()
+            .filter(|v| matches!(v.role, Role::VehicleParameter(_)))
+            .map(|v| (v.name.clone(), v.formula.clone(), v.vr))
+            .collect();
+        let mut table = Vec::with_capacity(params.len());
+        for (name, formula, vr) in &params {
+            let value = match formula {
+                Some(f) => Value::Expr(f.clone()),
+                None => Value::Num(self.sim.get_real(*vr)?),
+            };
+            table.push((name.as_str(), value));
+        }
+        let name = &self.sim.variables()[vr as usize].name;
+        let bad = |why: String| FmiError::Argument(format!("calculated parameter '{name}': {why}"));
+        let value =
+            Params::evaluate(table).map_err(|e| bad(e.to_string()))?.get(name).ok_or_else(|| bad("not in the vehicle file".into()))?;
+        if !value.is_finite() {
+            return Err(bad(format!("{value} with the parameters as set")));
+        }
+        Ok(value)
     }
 
     /// Whether `var` may be set in the current state. The FMI 2.0 rules:
@@ -434,6 +468,11 @@ impl Instance {
         let before_init_end = matches!(self.state, FmiState::Instantiated | FmiState::InitializationMode);
         match (var.causality, var.variability) {
             (Causality::Output, _) => refuse("it is an output".into()),
+            (Causality::CalculatedParameter, _) => refuse(format!(
+                "it is a calculated parameter, {} = {}, which follows the parameters it names; set those instead",
+                var.name,
+                var.formula.as_deref().unwrap_or("?")
+            )),
             (Causality::Parameter, Variability::Fixed) if !before_init_end => {
                 refuse(format!("it is a fixed parameter, settable only before fmi2ExitInitializationMode (state is {})", self.state.name()))
             }
@@ -618,14 +657,6 @@ impl Instance {
     pub fn cannot_report(&self, func: Func, why: &str) -> Result<fmi2Status, FmiError> {
         self.log.log(fmi2Discard, Category::StatusError, &format!("{}: {why}", func.name()));
         Ok(fmi2Discard)
-    }
-}
-
-/// FMI's name of a value type.
-fn type_name(t: VarType) -> &'static str {
-    match t {
-        VarType::Real => "Real",
-        VarType::Boolean => "Boolean",
     }
 }
 

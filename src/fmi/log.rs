@@ -1,10 +1,17 @@
 //! Logging through the host's callback, filtered by category.
 //!
-//! | category | what | switchable |
+//! | category | what | on |
 //! |---|---|---|
-//! | `logStatusError` | the reason of every status other than fmi2OK (Warning, Discard, Error) | no: always sent when the host gave a logger |
-//! | `logEvents` | instantiation, initialisation, termination, resets, FMU-state restores | yes |
-//! | `logAll` | every call, with its main arguments; switching it on also switches on every other category | yes |
+//! | `logStatusError` | the reason of every call that returns fmi2Discard or fmi2Error | always, when the host gave a logger |
+//! | `logStatusWarning` | the reason of every call that returns fmi2Warning | always, when the host gave a logger |
+//! | `logEvents` | instantiation, initialisation, termination, resets, FMU-state restores | with `loggingOn = fmi2True` at instantiation |
+//! | `logCalls` | every call with its main arguments (the call trace) | only when asked for: by name, with `logAll`, or by `fmi2SetDebugLogging(fmi2True)` with no categories |
+//! | `logAll` | switches every category on or off at once | — |
+//!
+//! So `loggingOn = fmi2True` gives the errors, warnings and events of a run
+//! and no line per call; a partner who wants the trace asks for `logCalls`.
+//! As FMI 2.0 prescribes, `fmi2SetDebugLogging` with no categories switches
+//! every category (the trace too).
 //!
 //! The logger is printf-style and variadic; it is always called with the
 //! format `"%s"` and the message as the single argument, so a `%` in a
@@ -14,11 +21,14 @@ use super::types::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2ComponentEnvir
 use std::ffi::{CStr, CString};
 
 /// The log categories of this FMU, with a description each (the list that
-/// modelDescription.xml's `LogCategories` must contain).
+/// modelDescription.xml's `LogCategories` must contain), in the order of
+/// [`Category`].
 pub const CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusError", "the reason of every call that returns fmi2Warning, fmi2Discard or fmi2Error (always logged)"),
-    ("logEvents", "instantiation, initialisation, termination, resets and FMU-state restores"),
-    ("logAll", "every call with its main arguments (implies the other categories)"),
+    ("logStatusError", "the reason of every call that returns fmi2Discard or fmi2Error (always logged)"),
+    ("logStatusWarning", "the reason of every call that returns fmi2Warning (always logged)"),
+    ("logEvents", "instantiation, initialisation, termination, resets and FMU-state restores (on with loggingOn)"),
+    ("logCalls", "every call with its main arguments: the call trace (only when asked for by name, by logAll, or with no categories)"),
+    ("logAll", "every category at once"),
 ];
 
 /// One log category.
@@ -26,31 +36,45 @@ pub const CATEGORIES: &[(&str, &str)] = &[
 pub enum Category {
     /// `logStatusError`.
     StatusError,
+    /// `logStatusWarning`.
+    StatusWarning,
     /// `logEvents`.
     Events,
+    /// `logCalls`.
+    Calls,
     /// `logAll`.
     All,
 }
 
 impl Category {
-    const ALL: [Category; 3] = [Category::StatusError, Category::Events, Category::All];
+    const ALL: [Category; 5] = [Category::StatusError, Category::StatusWarning, Category::Events, Category::Calls, Category::All];
 
     /// The category's name as in modelDescription.xml.
-    pub fn name(self) -> &'static str {
+    pub fn fmi_name(self) -> &'static str {
         CATEGORIES[self as usize].0
     }
 
     fn c_name(self) -> &'static CStr {
         match self {
             Category::StatusError => c"logStatusError",
+            Category::StatusWarning => c"logStatusWarning",
             Category::Events => c"logEvents",
+            Category::Calls => c"logCalls",
             Category::All => c"logAll",
         }
     }
 
     /// The category called `name`, if any.
     pub fn from_name(name: &str) -> Option<Category> {
-        Category::ALL.into_iter().find(|c| c.name() == name)
+        Category::ALL.into_iter().find(|c| c.fmi_name() == name)
+    }
+
+    /// The category of the reason for a status other than fmi2OK.
+    pub fn of_status(status: fmi2Status) -> Category {
+        match status {
+            fmi2Status::fmi2Warning => Category::StatusWarning,
+            _ => Category::StatusError,
+        }
     }
 
     fn bit(self) -> u8 {
@@ -66,6 +90,12 @@ impl Categories {
     /// Every category on.
     pub fn all() -> Categories {
         Categories(Category::ALL.iter().fold(0, |acc, c| acc | c.bit()))
+    }
+
+    /// The categories of `loggingOn = fmi2True`: errors, warnings and
+    /// events, not the call trace.
+    pub fn default_on() -> Categories {
+        Categories(Category::StatusError.bit() | Category::StatusWarning.bit() | Category::Events.bit())
     }
 
     /// Every category off (the reasons of non-OK statuses are still logged).
@@ -147,9 +177,10 @@ mod tests {
 
     #[test]
     fn names_round_trip_and_match_the_table() {
+        assert_eq!(Category::ALL.len(), CATEGORIES.len());
         for c in Category::ALL {
-            assert_eq!(Category::from_name(c.name()), Some(c));
-            assert_eq!(c.c_name().to_str().unwrap(), c.name());
+            assert_eq!(Category::from_name(c.fmi_name()), Some(c));
+            assert_eq!(c.c_name().to_str().unwrap(), c.fmi_name());
         }
         assert_eq!(Category::from_name("logFoo"), None);
     }
@@ -167,6 +198,20 @@ mod tests {
         c.set(Category::Events, true);
         assert!(c.admits(Category::Events, fmi2Status::fmi2OK));
         assert!(!c.admits(Category::All, fmi2Status::fmi2OK));
+    }
+
+    #[test]
+    fn logging_on_leaves_the_call_trace_off() {
+        let d = Categories::default_on();
+        for c in [Category::StatusError, Category::StatusWarning, Category::Events] {
+            assert!(d.admits(c, fmi2Status::fmi2OK), "{c:?}");
+        }
+        assert!(!d.admits(Category::Calls, fmi2Status::fmi2OK));
+        assert!(Categories::all().admits(Category::Calls, fmi2Status::fmi2OK));
+        let mut c = Categories::none();
+        c.set(Category::Calls, true);
+        assert!(c.admits(Category::Calls, fmi2Status::fmi2OK));
+        assert!(!c.admits(Category::Events, fmi2Status::fmi2OK));
     }
 
     #[test]

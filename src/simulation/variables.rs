@@ -3,17 +3,33 @@
 //! description alone, so the exporter (modelDescription.xml) and the running
 //! FMU (value references) always agree.
 
-use crate::vehicle::{Assembly, Description, Freedom};
+use crate::vehicle::{Assembly, Description, Freedom, Params, Value};
 
 /// FMI causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
     /// Set by the user before or (when tunable) between steps.
     Parameter,
+    /// A parameter defined in the vehicle file by a formula of other
+    /// parameters: it follows them and cannot be set (FMI 2.0
+    /// `calculatedParameter`, with no start value).
+    CalculatedParameter,
     /// Set by the host at every step.
     Input,
     /// Computed by the model.
     Output,
+}
+
+impl Causality {
+    /// The `causality` attribute in modelDescription.xml.
+    pub fn fmi_name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
 }
 
 /// FMI variability.
@@ -27,6 +43,18 @@ pub enum Variability {
     Continuous,
 }
 
+impl Variability {
+    /// The FMI name of the variability of a Real (see
+    /// [`Variable::fmi_variability`] for the spelling that depends on the type).
+    pub fn fmi_name(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
 /// The value type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarType {
@@ -34,6 +62,17 @@ pub enum VarType {
     Real,
     /// fmi2Boolean.
     Boolean,
+}
+
+impl VarType {
+    /// FMI's name of the type: the element inside a ScalarVariable, and the
+    /// suffix of `fmi2Get…`/`fmi2Set…`.
+    pub fn fmi_name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Boolean => "Boolean",
+        }
+    }
 }
 
 /// What a variable stands for inside the simulation.
@@ -175,10 +214,8 @@ impl Variable {
     /// the state over time; the FMI spelling then depends on the type.
     pub fn fmi_variability(&self) -> &'static str {
         match (self.variability, self.var_type) {
-            (Variability::Fixed, _) => "fixed",
-            (Variability::Tunable, _) => "tunable",
-            (Variability::Continuous, VarType::Real) => "continuous",
             (Variability::Continuous, VarType::Boolean) => "discrete",
+            (v, _) => v.fmi_name(),
         }
     }
 }
@@ -205,12 +242,24 @@ pub struct Variable {
     pub unit: String,
     /// One line on what it is.
     pub description: String,
-    /// Start value (parameters and inputs; None for outputs).
+    /// Start value (parameters and inputs; None for outputs). For a
+    /// calculated parameter it is the formula's value at the start values
+    /// of its sources: held in the value table, not declared in
+    /// modelDescription.xml (see [`Variable::declared_start`]).
     pub start: Option<f64>,
-    /// Smallest value allowed (the `min` attribute; inputs only).
+    /// Smallest value allowed (the `min` attribute): the inputs' ranges of
+    /// [`input_range`] and, for a parameter that is the whole value of a
+    /// field of the vehicle file, the range the vehicle's validation
+    /// enforces on that field ([`parameter_range`]); fmi2SetReal refuses a
+    /// value outside.
     pub min: Option<f64>,
-    /// Largest value allowed (the `max` attribute; inputs only).
+    /// Largest value allowed (the `max` attribute), as `min`.
     pub max: Option<f64>,
+    /// The scale of the variable's values (the `nominal` attribute), where
+    /// one is meaningful: the coordinates and their rates.
+    pub nominal: Option<f64>,
+    /// The formula of a calculated parameter, as written in the vehicle file.
+    pub formula: Option<String>,
     /// What it stands for.
     pub role: Role,
 }
@@ -229,6 +278,95 @@ pub fn input_range(role: Role) -> Option<(f64, f64)> {
         Role::Torque(_) | Role::SteerTorque(_) => symmetric(MAX_TORQUE),
         Role::Actuator(_) => symmetric(MAX_ACTUATOR_FORCE),
         _ => None,
+    }
+}
+
+/// The valid range `(min, max)` of the independent parameter `name`: the
+/// intersection of the ranges that the vehicle's validation enforces on the
+/// fields whose whole value is the parameter (`mass = "mb"`, a wheelset's
+/// default `mass = "m"`, `stiffness = "ky"` …): masses and inertias from
+/// [`crate::limits::MIN_MASS`] (or 0 for a body without that freedom),
+/// wheel dimensions, loads and creep coefficients within their limits,
+/// stiffnesses ≥ 0 unless the element has `allow_negative`, dampings ≥ 0.
+/// None when the parameter is the whole value of no such field (it enters
+/// only formulas, whose results are checked when initialisation ends).
+pub fn parameter_range(desc: &Description, name: &str) -> Option<(f64, f64)> {
+    use crate::limits::*;
+    let is = |v: &Value| matches!(v, Value::Expr(s) if s.trim() == name);
+    let opt = |v: &Option<Value>| v.as_ref().is_some_and(is);
+    let mut ranges: Vec<(f64, f64)> = Vec::new();
+    for w in &desc.wheelset {
+        for (v, lo, hi) in [
+            (&w.mass, MIN_MASS, MAX_MASS),
+            (&w.yaw_inertia, MIN_INERTIA, MAX_INERTIA),
+            (&w.spin_inertia, 0.0, MAX_INERTIA),
+            (&w.r0, MIN_WHEEL_DIMENSION, MAX_WHEEL_DIMENSION),
+            (&w.l, MIN_WHEEL_DIMENSION, MAX_WHEEL_DIMENSION),
+            (&w.x, -MAX_LENGTH, MAX_LENGTH),
+            (&w.lambda, -MAX_CONICITY, MAX_CONICITY),
+            (&w.epsilon, -MAX_CONICITY, MAX_CONICITY),
+            (&w.delta0, -MAX_CONTACT_ANGLE, MAX_CONTACT_ANGLE),
+            (&w.axle_load, 0.0, MAX_AXLE_LOAD),
+            (&w.f11, 0.0, MAX_CREEP_COEFFICIENT),
+            (&w.f22, 0.0, MAX_CREEP_COEFFICIENT),
+            (&w.f23, -MAX_CREEP_COEFFICIENT, MAX_CREEP_COEFFICIENT),
+            (&w.f33, 0.0, MAX_CREEP_COEFFICIENT),
+        ] {
+            if is(v) {
+                ranges.push((lo, hi));
+            }
+        }
+    }
+    for b in &desc.body {
+        let lo = |f: Freedom, min: f64| if b.freedoms.contains(&f) { min } else { 0.0 };
+        for (v, lo, hi) in [
+            (&b.mass, lo(Freedom::Y, MIN_MASS), MAX_MASS),
+            (&b.roll_inertia, lo(Freedom::Phi, MIN_INERTIA), MAX_INERTIA),
+            (&b.yaw_inertia, lo(Freedom::Psi, MIN_INERTIA), MAX_INERTIA),
+            (&b.x, -MAX_LENGTH, MAX_LENGTH),
+        ] {
+            if is(v) {
+                ranges.push((lo, hi));
+            }
+        }
+    }
+    for e in &desc.element {
+        let k_lo = if e.allow_negative { -MAX_STIFFNESS } else { 0.0 };
+        if e.force_table.is_none() && opt(&e.stiffness) {
+            ranges.push((k_lo, MAX_STIFFNESS));
+        }
+        if e.damping_table.is_none() && opt(&e.damping) {
+            ranges.push((0.0, MAX_DAMPING));
+        }
+        if opt(&e.series_stiffness) || opt(&e.stop_stiffness) {
+            ranges.push((0.0, MAX_STIFFNESS));
+        }
+    }
+    ranges.into_iter().reduce(|a, b| (a.0.max(b.0), a.1.min(b.1)))
+}
+
+/// The `nominal` of a variable: the scale of a coordinate (1 mm of lateral
+/// displacement, 1 mrad of roll or yaw: the size of hunting and curving
+/// motions) and of its rate (that scale at about 10 rad/s, a hunting
+/// frequency); None for the others, whose scale depends on the vehicle.
+fn nominal_of(role: Role) -> Option<f64> {
+    const COORDINATE: f64 = 1e-3;
+    match role {
+        Role::Coordinate(_) => Some(COORDINATE),
+        Role::Rate(_) => Some(COORDINATE * 10.0),
+        _ => None,
+    }
+}
+
+impl Variable {
+    /// The start value written in modelDescription.xml: none for an output
+    /// or a calculated parameter (FMI 2.0 forbids a start with
+    /// `initial="calculated"`).
+    pub fn declared_start(&self) -> Option<f64> {
+        match self.causality {
+            Causality::CalculatedParameter | Causality::Output => None,
+            _ => self.start,
+        }
     }
 }
 
@@ -279,10 +417,18 @@ fn unit_of(f: Freedom) -> &'static str {
 
 /// Builds the variable table of `desc` (which must be valid).
 pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
+    let formulas = Params::formulas(desc);
     let mut out = Vec::new();
     let mut push = |name: String, causality, variability, unit: &str, description: String, start, role| {
         let vr = out.len() as u32;
-        let range = input_range(role);
+        let range = match role {
+            Role::VehicleParameter(_) if causality == Causality::Parameter => parameter_range(desc, &name),
+            _ => input_range(role),
+        };
+        let formula = match role {
+            Role::VehicleParameter(_) => formulas.get(&name).map(|f| f.text.clone()),
+            _ => None,
+        };
         out.push(Variable {
             vr,
             name,
@@ -299,6 +445,8 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
             start,
             min: range.map(|r| r.0),
             max: range.map(|r| r.1),
+            nominal: nominal_of(role),
+            formula,
             role,
         });
     };
@@ -386,7 +534,14 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
     }
     for (k, (name, _)) in asm.params.iter().enumerate() {
         let spec = &desc.parameters[name];
-        push(name.to_string(), Parameter, Fixed, &spec.unit, spec.description.clone(), asm.params.get(name), Role::VehicleParameter(k));
+        let (causality, description) = match formulas.get(name) {
+            Some(f) => {
+                let what = if spec.description.is_empty() { String::new() } else { format!("{}; ", spec.description) };
+                (CalculatedParameter, format!("{what}calculated: {} (follows the parameters it names; cannot be set)", f.text))
+            }
+            None => (Parameter, spec.description.clone()),
+        };
+        push(name.to_string(), causality, Fixed, &spec.unit, description, asm.params.get(name), Role::VehicleParameter(k));
     }
     for i in 0..asm.coords.len() {
         let n = coordinate_variable_name(asm, i);

@@ -624,6 +624,11 @@ pub struct Description {
     /// Default forward speed, m/s.
     #[serde(default = "d_speed")]
     pub speed: f64,
+    /// Who made the FMU's numbers and under which terms (`[metadata]`):
+    /// the `version`, `author`, `copyright` and `license` of its
+    /// modelDescription.xml.
+    #[serde(default, skip_serializing_if = "Metadata::is_empty")]
+    pub metadata: Metadata,
     /// Named parameters, by the book's symbols.
     #[serde(default)]
     pub parameters: BTreeMap<String, ParameterSpec>,
@@ -647,6 +652,62 @@ pub struct Description {
     /// add it to their `track.*` inputs. Absent: straight, perfect track.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub track: Option<crate::track::TrackSpec>,
+}
+
+/// The `[metadata]` table of a vehicle file: attributes of the FMU's
+/// `fmiModelDescription`. Each is optional; [`Metadata::version`] and the
+/// others give the value written, with the project's defaults.
+///
+/// ```toml
+/// [metadata]
+/// version = "2.1"
+/// author = "Vehicle dynamics group"
+/// copyright = "© 2026 Example Rail Ltd"
+/// license = "CC-BY-4.0"
+/// ```
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Metadata {
+    /// Version of the model (default: the version of railfmu that wrote it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub version: Option<String>,
+    /// Author of the model (default `railfmu`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub author: Option<String>,
+    /// Copyright notice (default: none written).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub copyright: Option<String>,
+    /// Licence of the FMU, preferably an SPDX identifier (default
+    /// `Apache-2.0`, the licence of railfmu).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub license: Option<String>,
+}
+
+impl Metadata {
+    /// True when no field is given (the table is then not written).
+    pub fn is_empty(&self) -> bool {
+        *self == Metadata::default()
+    }
+
+    /// The `version` attribute.
+    pub fn version(&self) -> &str {
+        self.version.as_deref().unwrap_or(env!("CARGO_PKG_VERSION"))
+    }
+
+    /// The `author` attribute.
+    pub fn author(&self) -> &str {
+        self.author.as_deref().unwrap_or("railfmu")
+    }
+
+    /// The `copyright` attribute, if any.
+    pub fn copyright(&self) -> Option<&str> {
+        self.copyright.as_deref()
+    }
+
+    /// The `license` attribute.
+    pub fn license(&self) -> &str {
+        self.license.as_deref().unwrap_or(env!("CARGO_PKG_LICENSE"))
+    }
 }
 
 fn d_speed() -> f64 {

@@ -5,9 +5,20 @@
 //! cannot exhaust the thread's stack; the count of parameters is bounded by
 //! [`crate::limits::MAX_PARAMETERS`].
 
-use super::{Description, Value, VehicleError};
+use super::{Description, ParameterSpec, Value, VehicleError};
 use crate::expr::Expr;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// A parameter defined by a formula that names other parameters: the FMU
+/// declares it a `calculatedParameter`, whose value follows them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Formula {
+    /// The formula as written in the vehicle file, e.g. `(mb + 2*mf + 4*m)*9.81/4`.
+    pub text: String,
+    /// The independent parameters it depends on, directly or through other
+    /// formulas, in name order.
+    pub sources: Vec<String>,
+}
 
 /// The numeric values of a description's named parameters.
 #[derive(Debug, Clone, PartialEq)]
@@ -19,10 +30,61 @@ impl Params {
     /// Evaluates every parameter of `desc`, following references between
     /// parameters and refusing cycles.
     pub fn resolve(desc: &Description) -> Result<Params, VehicleError> {
-        let limit = crate::limits::MAX_PARAMETERS;
-        crate::limits::check_count(desc.parameters.len(), limit, "MAX_PARAMETERS").map_err(|m| VehicleError::field("parameters", m))?;
-        let mut parsed = BTreeMap::new();
+        Params::resolve_table(&desc.parameters)
+    }
+
+    /// Evaluates a table of named values (numbers and formulas of each
+    /// other, as in a vehicle file's `[parameters]`): the calculated
+    /// parameters of an FMU from the values its independent ones have now.
+    pub fn evaluate<'a>(values: impl IntoIterator<Item = (&'a str, Value)>) -> Result<Params, VehicleError> {
+        let table = values
+            .into_iter()
+            .map(|(name, value)| (name.to_string(), ParameterSpec { value, unit: String::new(), description: String::new() }))
+            .collect();
+        Params::resolve_table(&table)
+    }
+
+    /// The parameters of `desc` defined by a formula that names at least one
+    /// other parameter, with the independent parameters each depends on. A
+    /// number, or a formula of numbers alone (`"1/3"`), is independent.
+    pub fn formulas(desc: &Description) -> BTreeMap<String, Formula> {
+        let names_of = |name: &str| -> Vec<String> {
+            match desc.parameters.get(name).map(|p| &p.value) {
+                Some(Value::Expr(s)) => Expr::parse(s).map(|e| e.names().into_iter().map(str::to_string).collect()).unwrap_or_default(),
+                _ => Vec::new(),
+            }
+        };
+        let mut out = BTreeMap::new();
         for (name, p) in &desc.parameters {
+            let Value::Expr(text) = &p.value else { continue };
+            if names_of(name).is_empty() {
+                continue;
+            }
+            // Walk the references (explicit stack: a chain costs heap, not
+            // stack); the leaves are the independent parameters.
+            let (mut seen, mut sources, mut stack) = (BTreeSet::new(), BTreeSet::new(), names_of(name));
+            while let Some(n) = stack.pop() {
+                if !seen.insert(n.clone()) {
+                    continue;
+                }
+                let deps = names_of(&n);
+                if deps.is_empty() {
+                    sources.insert(n);
+                } else {
+                    stack.extend(deps);
+                }
+            }
+            sources.remove(name);
+            out.insert(name.clone(), Formula { text: text.clone(), sources: sources.into_iter().collect() });
+        }
+        out
+    }
+
+    fn resolve_table(table: &BTreeMap<String, ParameterSpec>) -> Result<Params, VehicleError> {
+        let limit = crate::limits::MAX_PARAMETERS;
+        crate::limits::check_count(table.len(), limit, "MAX_PARAMETERS").map_err(|m| VehicleError::field("parameters", m))?;
+        let mut parsed = BTreeMap::new();
+        for (name, p) in table {
             if !is_identifier(name) {
                 return Err(VehicleError::field(
                     format!("parameter '{name}'"),
