@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="manchester-coach" guid="{fff9c049-6e81-e3ab-e9ba-820e3b4f880e}" description="Manchester benchmark vehicle 1: passenger coach, car body on two bogie frames, four wheelsets, S1002 wheels on UIC60 1:40 rails" author="railfmu" version="0.1.0" license="Apache-2.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="manchester-coach" guid="{eb19b647-71ad-ef6c-14b7-c30846d9bdc3}" description="Manchester benchmark vehicle 1: passenger coach, car body on two bogie frames, four wheelsets, S1002 wheels on UIC60 1:40 rails" author="railfmu" version="0.1.0" license="Apache-2.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="railfmu" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">

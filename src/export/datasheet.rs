@@ -304,10 +304,10 @@ fn serde_plain<T: Serialize>(v: &T) -> String {
 /// Number of variables by causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
 pub struct Counts {
-    /// Parameters, independent and calculated.
+    /// Independent parameters.
     pub parameters: usize,
-    /// Of those, the calculated parameters (formulas of the others).
-    pub calculated: usize,
+    /// Calculated parameters (formulas of the independent ones).
+    pub calculated_parameters: usize,
     /// Inputs.
     pub inputs: usize,
     /// Outputs.
@@ -320,8 +320,13 @@ impl Counts {
     /// Counts the causalities of `rows`.
     pub fn of(rows: &[VariableRow]) -> Counts {
         let n = |c: &str| rows.iter().filter(|r| r.causality == c).count();
-        let calculated = n("calculatedParameter");
-        Counts { parameters: n("parameter") + calculated, calculated, inputs: n("input"), outputs: n("output"), total: rows.len() }
+        Counts {
+            parameters: n("parameter"),
+            calculated_parameters: n("calculatedParameter"),
+            inputs: n("input"),
+            outputs: n("output"),
+            total: rows.len(),
+        }
     }
 }
 
@@ -467,7 +472,13 @@ impl Datasheet {
             line(&mut s, &format!("track        {}", t.summary()));
         }
         let c = self.counts;
-        line(&mut s, &format!("variables    {} ({} parameters, {} inputs, {} outputs)", c.total, c.parameters, c.inputs, c.outputs));
+        line(
+            &mut s,
+            &format!(
+                "variables    {} ({} parameters, {} calculated parameters, {} inputs, {} outputs)",
+                c.total, c.parameters, c.calculated_parameters, c.inputs, c.outputs
+            ),
+        );
         s
     }
 
@@ -554,6 +565,14 @@ pub fn num(v: f64) -> String {
     }
     let rounded: f64 = format!("{v:.11e}").parse().unwrap_or(v);
     format!("{rounded}")
+}
+
+/// A derived coefficient (of a compatibility row) for display: 6
+/// significant digits, with its sign, `+` included, so that geometry such
+/// as 1.28 − 0 shows as +1.28 and 7/24 as +0.291667.
+pub fn signed(v: f64) -> String {
+    let s = if v.is_finite() { format!("{}", format!("{v:.5e}").parse::<f64>().unwrap_or(v)) } else { format!("{v}") };
+    if v >= 0.0 { format!("+{s}") } else { s }
 }
 
 /// A text table with columns padded to their widest cell (the last column
@@ -652,10 +671,10 @@ fn elements(desc: &Description, asm: &Assembly) -> Vec<ElementRow> {
                 (_, Some(s)) => format!("{} – {}", s.a.as_deref().unwrap_or("track"), s.b.as_deref().unwrap_or("track")),
             };
             let row: Vec<String> =
-                e.row.iter().zip(&asm.coords).filter(|(c, _)| **c != 0.0).map(|(c, q)| format!("{c:+}·{}", q.name)).collect();
+                e.row.iter().zip(&asm.coords).filter(|(c, _)| **c != 0.0).map(|(c, q)| format!("{}·{}", signed(*c), q.name)).collect();
             let mut row = row.join(" ");
             if e.curvature != 0.0 {
-                row.push_str(&format!(" {:+}·κ", e.curvature));
+                row.push_str(&format!(" {}·κ", signed(e.curvature)));
             }
             ElementRow {
                 name: e.name.clone(),
@@ -698,7 +717,7 @@ fn assumptions(desc: &Description, asm: &Assembly) -> Vec<String> {
     match contact {
         None => {
             a.push(
-                "Linear model (Wickens 2003, THEORY §3–4): A·q̈ + (B/V + D + G·V)·q̇ + (C + E)·q = Q(track), wheelsets in lateral \
+                "Linear model (Wickens 2003, §2.11, §6.4 and §9.2): A·q̈ + (B/V + D + G·V)·q̇ + (C + E)·q = Q(track), wheelsets in lateral \
                  displacement y and yaw ψ, other bodies in y, roll φ and yaw ψ as their freedoms allow."
                     .into(),
             );
@@ -753,7 +772,7 @@ fn assumptions(desc: &Description, asm: &Assembly) -> Vec<String> {
                 ),
             };
             a.push(format!(
-                "Nonlinear model (THEORY §6; Wickens §2.3, §3.5, §7.5–7.6) for large lateral motion, flange contact and creep \
+                "Nonlinear model (Wickens 2003, §2.3, §3.5, §7.5–7.6) for large lateral motion, flange contact and creep \
                  saturation: {geometry}."
             ));
             let tabled = c.wheel.is_some() || c.table.is_some();
@@ -878,7 +897,7 @@ fn coupling(desc: &Description, vars: &[Variable]) -> Vec<String> {
         c.push(format!("Tunable parameter {} [{unit}], may change between steps: {}", v.name, v.description));
     }
     c.push(
-        "Sign conventions (THEORY §1): x forward, y lateral (+y to the left), z down; yaw ψ positive when the front moves \
+        "Sign conventions: x forward, y lateral (+y to the left), z down; yaw ψ positive when the front moves \
          towards +y; roll φ such that a point a distance d below a centre of mass moves laterally by y − d·φ."
             .into(),
     );
@@ -903,4 +922,24 @@ fn coupling(desc: &Description, vars: &[Variable]) -> Vec<String> {
             .into(),
     );
     c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{num, signed};
+
+    #[test]
+    fn numbers_show_their_meaningful_digits() {
+        // The coach's semi-wheelbase 1.28 m as computed in a row (1.28 − 0
+        // in floating point), 0.8275 − 0.6, and 7/24: digits by hand.
+        assert_eq!(signed(1.2799999999999994), "+1.28");
+        assert_eq!(signed(-1.2799999999999994), "-1.28");
+        assert_eq!(signed(0.22750000000000004), "+0.2275");
+        assert_eq!(signed(7.0 / 24.0), "+0.291667");
+        assert_eq!(signed(0.140094), "+0.140094");
+        assert_eq!(signed(45.125), "+45.125");
+        // A value keeps the digits of the vehicle file (the coach's axle
+        // load (32000 + 2·2615 + 4·1813)·9.81/4 = 109092.105 N).
+        assert_eq!(num((32000.0 + 2.0 * 2615.0 + 4.0 * 1813.0) * 9.81 / 4.0), "109092.105");
+    }
 }

@@ -37,7 +37,7 @@ pub fn datasheet_html(s: &Datasheet) -> String {
         "<dl class=\"summary\">\n<dt>model name</dt><dd>{}</dd>\n<dt>GUID</dt><dd><code>{}</code></dd>\n\
          <dt>railfmu</dt><dd>{}</dd>\n<dt>FMI</dt><dd>{} co-simulation, model identifier <code>{}</code></dd>\n\
          <dt>equations</dt><dd>{} model, running {}</dd>\n\
-         <dt>variables</dt><dd>{} ({} parameters, {} inputs, {} outputs)</dd>\n<dt>source of the numbers</dt><dd>{}</dd>\n</dl>",
+         <dt>variables</dt><dd>{} ({} parameters, {} calculated parameters, {} inputs, {} outputs)</dd>\n<dt>source of the numbers</dt><dd>{}</dd>\n</dl>",
         esc(&s.model_name),
         esc(&s.guid),
         esc(&s.railfmu_version),
@@ -47,6 +47,7 @@ pub fn datasheet_html(s: &Datasheet) -> String {
         esc(&s.direction),
         c.total,
         c.parameters,
+        c.calculated_parameters,
         c.inputs,
         c.outputs,
         esc(if s.reference.is_empty() { "not given" } else { &s.reference })
