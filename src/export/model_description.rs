@@ -247,9 +247,9 @@ fn formula_dependencies(desc: &Description, vars: &[Variable], v: &Variable) -> 
     d
 }
 
-/// Outputs (with their direct dependencies on the inputs) and the
-/// initial unknowns: the outputs and the calculated parameters.
-fn write_model_structure(w: &mut Xml, desc: &Description, vars: &[Variable]) {
+/// The direct dependencies of each output on the inputs (1-based indices):
+/// the `dependencies` of ModelStructure/Outputs.
+fn output_dependencies<'a>(desc: &Description, vars: &'a [Variable]) -> impl Fn(&Variable) -> Vec<usize> + 'a {
     // Outputs and their direct dependencies on inputs (measured by perturbing
     // each input without a step): coordinates, rates and spin are states; the
     // eigenvalues follow V; creepages and contact forces follow V, the
@@ -267,7 +267,7 @@ fn write_model_structure(w: &mut Xml, desc: &Description, vars: &[Variable]) {
     // With the linear creep law the forces do not depend on μ (only the
     // utilisation and Nadal's limit do).
     let mu_law = mu.filter(|_| desc.contact.as_ref().is_some_and(|c| c.creep_law != "linear"));
-    let deps_of = |v: &Variable| -> Vec<usize> {
+    move |v: &Variable| -> Vec<usize> {
         use crate::simulation::variables::WheelQuantity as W;
         let list: Vec<Option<usize>> = match v.role {
             Role::CreepFx(..) | Role::CreepFy(..) | Role::SumY(_) | Role::PrudhommeMargin(_) => {
@@ -324,7 +324,13 @@ fn write_model_structure(w: &mut Xml, desc: &Description, vars: &[Variable]) {
         }
         d.sort_unstable();
         d
-    };
+    }
+}
+
+/// Outputs (with their direct dependencies on the inputs) and the
+/// initial unknowns: the outputs and the calculated parameters.
+fn write_model_structure(w: &mut Xml, desc: &Description, vars: &[Variable]) {
+    let deps_of = output_dependencies(desc, vars);
     let unknown = |index: usize, deps: &[usize]| {
         let index = index.to_string();
         let mut u = BytesStart::new("Unknown").with_attributes([("index", index.as_str())]);
