@@ -260,6 +260,11 @@ pub struct Variable {
     pub nominal: Option<f64>,
     /// The formula of a calculated parameter, as written in the vehicle file.
     pub formula: Option<String>,
+    /// For an independent parameter: the fields of the vehicle file whose
+    /// whole value it is, each with the range its validation applies
+    /// (`min` and `max` are their intersection), so that a refusal names
+    /// the field.
+    pub fields: Vec<(String, f64, f64)>,
     /// What it stands for.
     pub role: Role,
 }
@@ -281,68 +286,73 @@ pub fn input_range(role: Role) -> Option<(f64, f64)> {
     }
 }
 
-/// The valid range `(min, max)` of the independent parameter `name`: the
-/// intersection of the ranges that the vehicle's validation enforces on the
-/// fields whose whole value is the parameter (`mass = "mb"`, a wheelset's
+/// The fields of the vehicle file whose whole value is the independent
+/// parameter `name`, each with the range the vehicle's validation enforces
+/// on it (the parameter's `min` and `max` are their intersection) (`mass = "mb"`, a wheelset's
 /// default `mass = "m"`, `stiffness = "ky"` …): masses and inertias from
 /// [`crate::limits::MIN_MASS`] (or 0 for a body without that freedom),
 /// wheel dimensions, loads and creep coefficients within their limits,
 /// stiffnesses ≥ 0 unless the element has `allow_negative`, dampings ≥ 0.
-/// None when the parameter is the whole value of no such field (it enters
+/// Empty when the parameter is the whole value of no such field (it enters
 /// only formulas, whose results are checked when initialisation ends).
-pub fn parameter_range(desc: &Description, name: &str) -> Option<(f64, f64)> {
+pub fn parameter_fields(desc: &Description, name: &str) -> Vec<(String, f64, f64)> {
     use crate::limits::*;
     let is = |v: &Value| matches!(v, Value::Expr(s) if s.trim() == name);
     let opt = |v: &Option<Value>| v.as_ref().is_some_and(is);
-    let mut ranges: Vec<(f64, f64)> = Vec::new();
-    for w in &desc.wheelset {
-        for (v, lo, hi) in [
-            (&w.mass, MIN_MASS, MAX_MASS),
-            (&w.yaw_inertia, MIN_INERTIA, MAX_INERTIA),
-            (&w.spin_inertia, 0.0, MAX_INERTIA),
-            (&w.r0, MIN_WHEEL_DIMENSION, MAX_WHEEL_DIMENSION),
-            (&w.l, MIN_WHEEL_DIMENSION, MAX_WHEEL_DIMENSION),
-            (&w.x, -MAX_LENGTH, MAX_LENGTH),
-            (&w.lambda, -MAX_CONICITY, MAX_CONICITY),
-            (&w.epsilon, -MAX_CONICITY, MAX_CONICITY),
-            (&w.delta0, -MAX_CONTACT_ANGLE, MAX_CONTACT_ANGLE),
-            (&w.axle_load, 0.0, MAX_AXLE_LOAD),
-            (&w.f11, 0.0, MAX_CREEP_COEFFICIENT),
-            (&w.f22, 0.0, MAX_CREEP_COEFFICIENT),
-            (&w.f23, -MAX_CREEP_COEFFICIENT, MAX_CREEP_COEFFICIENT),
-            (&w.f33, 0.0, MAX_CREEP_COEFFICIENT),
+    let mut ranges: Vec<(String, f64, f64)> = Vec::new();
+    for (i, w) in desc.wheelset.iter().enumerate() {
+        let f = |field: &str| format!("wheelset[{i}] '{}'.{field}", w.name);
+        for (field, v, lo, hi) in [
+            ("mass", &w.mass, MIN_MASS, MAX_MASS),
+            ("yaw_inertia", &w.yaw_inertia, MIN_INERTIA, MAX_INERTIA),
+            ("spin_inertia", &w.spin_inertia, 0.0, MAX_INERTIA),
+            ("r0", &w.r0, MIN_WHEEL_DIMENSION, MAX_WHEEL_DIMENSION),
+            ("l", &w.l, MIN_WHEEL_DIMENSION, MAX_WHEEL_DIMENSION),
+            ("x", &w.x, -MAX_LENGTH, MAX_LENGTH),
+            ("lambda", &w.lambda, -MAX_CONICITY, MAX_CONICITY),
+            ("epsilon", &w.epsilon, -MAX_CONICITY, MAX_CONICITY),
+            ("delta0", &w.delta0, -MAX_CONTACT_ANGLE, MAX_CONTACT_ANGLE),
+            ("W", &w.axle_load, 0.0, MAX_AXLE_LOAD),
+            ("f11", &w.f11, 0.0, MAX_CREEP_COEFFICIENT),
+            ("f22", &w.f22, 0.0, MAX_CREEP_COEFFICIENT),
+            ("f23", &w.f23, -MAX_CREEP_COEFFICIENT, MAX_CREEP_COEFFICIENT),
+            ("f33", &w.f33, 0.0, MAX_CREEP_COEFFICIENT),
         ] {
             if is(v) {
-                ranges.push((lo, hi));
+                ranges.push((f(field), lo, hi));
             }
         }
     }
-    for b in &desc.body {
+    for (i, b) in desc.body.iter().enumerate() {
+        let f = |field: &str| format!("body[{i}] '{}'.{field}", b.name);
         let lo = |f: Freedom, min: f64| if b.freedoms.contains(&f) { min } else { 0.0 };
-        for (v, lo, hi) in [
-            (&b.mass, lo(Freedom::Y, MIN_MASS), MAX_MASS),
-            (&b.roll_inertia, lo(Freedom::Phi, MIN_INERTIA), MAX_INERTIA),
-            (&b.yaw_inertia, lo(Freedom::Psi, MIN_INERTIA), MAX_INERTIA),
-            (&b.x, -MAX_LENGTH, MAX_LENGTH),
+        for (field, v, lo, hi) in [
+            ("mass", &b.mass, lo(Freedom::Y, MIN_MASS), MAX_MASS),
+            ("roll_inertia", &b.roll_inertia, lo(Freedom::Phi, MIN_INERTIA), MAX_INERTIA),
+            ("yaw_inertia", &b.yaw_inertia, lo(Freedom::Psi, MIN_INERTIA), MAX_INERTIA),
+            ("x", &b.x, -MAX_LENGTH, MAX_LENGTH),
         ] {
             if is(v) {
-                ranges.push((lo, hi));
+                ranges.push((f(field), lo, hi));
             }
         }
     }
-    for e in &desc.element {
+    for (i, e) in desc.element.iter().enumerate() {
+        let f = |field: &str| format!("element[{i}] '{}'.{field}", e.name);
         let k_lo = if e.allow_negative { -MAX_STIFFNESS } else { 0.0 };
         if e.force_table.is_none() && opt(&e.stiffness) {
-            ranges.push((k_lo, MAX_STIFFNESS));
+            ranges.push((f("stiffness"), k_lo, MAX_STIFFNESS));
         }
         if e.damping_table.is_none() && opt(&e.damping) {
-            ranges.push((0.0, MAX_DAMPING));
+            ranges.push((f("damping"), 0.0, MAX_DAMPING));
         }
-        if opt(&e.series_stiffness) || opt(&e.stop_stiffness) {
-            ranges.push((0.0, MAX_STIFFNESS));
+        for (field, v) in [("series_stiffness", &e.series_stiffness), ("stop_stiffness", &e.stop_stiffness)] {
+            if opt(v) {
+                ranges.push((f(field), 0.0, MAX_STIFFNESS));
+            }
         }
     }
-    ranges.into_iter().reduce(|a, b| (a.0.max(b.0), a.1.min(b.1)))
+    ranges
 }
 
 /// The `nominal` of a variable: the scale of a coordinate (1 mm of lateral
@@ -377,9 +387,18 @@ impl Variable {
         if !value.is_finite() {
             return Err(format!("{value} is not a finite number"));
         }
+        let u = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
+        // A parameter: the field whose range it leaves, in the words of the
+        // vehicle's validation.
+        if let Some((field, lo, hi)) = self.fields.iter().find(|f| !(f.1..=f.2).contains(&value)) {
+            return Err(format!(
+                "{field}: {value:e}{u} is outside the allowed range {lo:e} … {hi:e}{u} (the field this parameter fills; min {} and max {} in modelDescription.xml)",
+                self.min.unwrap_or(*lo),
+                self.max.unwrap_or(*hi)
+            ));
+        }
         match (self.min, self.max) {
             (Some(lo), Some(hi)) if !(lo..=hi).contains(&value) => {
-                let u = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
                 Err(format!("{value}{u} is outside the valid range {lo} … {hi}{u} (the min and max of modelDescription.xml)"))
             }
             _ => Ok(()),
@@ -421,8 +440,12 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
     let mut out = Vec::new();
     let mut push = |name: String, causality, variability, unit: &str, description: String, start, role| {
         let vr = out.len() as u32;
+        let fields = match role {
+            Role::VehicleParameter(_) if causality == Causality::Parameter => parameter_fields(desc, &name),
+            _ => Vec::new(),
+        };
         let range = match role {
-            Role::VehicleParameter(_) if causality == Causality::Parameter => parameter_range(desc, &name),
+            Role::VehicleParameter(_) => fields.iter().map(|f| (f.1, f.2)).reduce(|a, b| (a.0.max(b.0), a.1.min(b.1))),
             _ => input_range(role),
         };
         let formula = match role {
@@ -447,6 +470,7 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
             max: range.map(|r| r.1),
             nominal: nominal_of(role),
             formula,
+            fields,
             role,
         });
     };

@@ -135,7 +135,9 @@ def test_declared_ranges_are_what_fmi2SetReal_enforces(export):
                 assert h.get(v.name) == b, v.name
                 with pytest.raises(Exception, match="fmi2SetReal"):
                     h.set(v.name, float(np.nextafter(b, outward)))
-                assert "outside the valid range" in h.messages[-1][2] or "must be" in h.messages[-1][2], h.messages[-1]
+                text = h.messages[-1][2]
+                assert v.name in text and ("outside the valid range" in text or "outside the allowed range" in text
+                                           or "must be" in text), text
                 h.s.reset()
                 h.initialization_mode()
     finally:
