@@ -16,7 +16,7 @@
 //!
 //! [`documentation_html`]: super::documentation_html
 
-use super::model_description::MODEL_IDENTIFIER;
+use super::model_description::{MODEL_IDENTIFIER, declared_unit};
 use crate::simulation::variables::is_nonlinear;
 use crate::simulation::{Causality, DIVERGENCE_LIMIT, VarType, Variability, Variable};
 use crate::track::{Section, SectionSpec, SynthesisOptions, TrackSpec};
@@ -35,14 +35,15 @@ pub struct VariableRow {
     pub var_type: String,
     /// Value reference.
     pub value_reference: u32,
-    /// `parameter`, `input` or `output`.
+    /// `parameter`, `calculatedParameter`, `input` or `output`.
     pub causality: String,
     /// `fixed`, `tunable`, `continuous` or (a Boolean output) `discrete`, as in modelDescription.xml.
     pub variability: String,
     /// SI unit; `1` for a dimensionless Real, empty for a Boolean (FMI
     /// gives a Boolean no unit).
     pub unit: String,
-    /// Start value, where FMI gives one (parameters and inputs); a Boolean's
+    /// Start value, where FMI gives one (independent parameters and
+    /// inputs; none for a calculated parameter or an output); a Boolean's
     /// as 1 (true) or 0 (false).
     pub start: Option<f64>,
     /// What it is, with its sign convention.
@@ -55,16 +56,15 @@ impl VariableRow {
         VariableRow {
             index,
             name: v.name.clone(),
-            var_type: type_name(v.var_type).into(),
+            var_type: v.var_type.fmi_name().into(),
             value_reference: v.vr,
-            causality: causality_name(v.causality).into(),
+            causality: v.causality.fmi_name().into(),
             variability: v.fmi_variability().into(),
             unit: match v.var_type {
                 VarType::Boolean => String::new(),
-                VarType::Real if v.unit.is_empty() => "1".into(),
-                VarType::Real => v.unit.clone(),
+                VarType::Real => declared_unit(v).into(),
             },
-            start: v.start,
+            start: v.declared_start(),
             description: v.description.clone(),
         }
     }
@@ -77,32 +77,6 @@ impl VariableRow {
             (Some(s), "Boolean") => if s != 0.0 { "true" } else { "false" }.into(),
             (Some(s), _) => num(s),
         }
-    }
-}
-
-/// FMI's name of a value type (the element inside a ScalarVariable).
-pub fn type_name(t: VarType) -> &'static str {
-    match t {
-        VarType::Real => "Real",
-        VarType::Boolean => "Boolean",
-    }
-}
-
-/// FMI's name of a causality.
-pub fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-    }
-}
-
-/// FMI's name of a variability.
-pub fn variability_name(v: Variability) -> &'static str {
-    match v {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Continuous => "continuous",
     }
 }
 
@@ -330,8 +304,10 @@ fn serde_plain<T: Serialize>(v: &T) -> String {
 /// Number of variables by causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
 pub struct Counts {
-    /// Parameters.
+    /// Independent parameters.
     pub parameters: usize,
+    /// Calculated parameters (formulas of the independent ones).
+    pub calculated_parameters: usize,
     /// Inputs.
     pub inputs: usize,
     /// Outputs.
@@ -344,7 +320,13 @@ impl Counts {
     /// Counts the causalities of `rows`.
     pub fn of(rows: &[VariableRow]) -> Counts {
         let n = |c: &str| rows.iter().filter(|r| r.causality == c).count();
-        Counts { parameters: n("parameter"), inputs: n("input"), outputs: n("output"), total: rows.len() }
+        Counts {
+            parameters: n("parameter"),
+            calculated_parameters: n("calculatedParameter"),
+            inputs: n("input"),
+            outputs: n("output"),
+            total: rows.len(),
+        }
     }
 }
 
@@ -490,7 +472,13 @@ impl Datasheet {
             line(&mut s, &format!("track        {}", t.summary()));
         }
         let c = self.counts;
-        line(&mut s, &format!("variables    {} ({} parameters, {} inputs, {} outputs)", c.total, c.parameters, c.inputs, c.outputs));
+        line(
+            &mut s,
+            &format!(
+                "variables    {} ({} parameters, {} calculated parameters, {} inputs, {} outputs)",
+                c.total, c.parameters, c.calculated_parameters, c.inputs, c.outputs
+            ),
+        );
         s
     }
 
@@ -529,7 +517,9 @@ impl Datasheet {
         s.push_str("\nParameters\n");
         s.push_str(&table_text(
             &["#", "name", "type", "variability", "unit", "start", "description"],
-            self.rows("parameter")
+            self.variables
+                .iter()
+                .filter(|r| matches!(r.causality.as_str(), "parameter" | "calculatedParameter"))
                 .map(|r| {
                     vec![
                         r.index.to_string(),
@@ -575,6 +565,14 @@ pub fn num(v: f64) -> String {
     }
     let rounded: f64 = format!("{v:.11e}").parse().unwrap_or(v);
     format!("{rounded}")
+}
+
+/// A derived coefficient (of a compatibility row) for display: 6
+/// significant digits, with its sign, `+` included, so that geometry such
+/// as 1.28 − 0 shows as +1.28 and 7/24 as +0.291667.
+pub fn signed(v: f64) -> String {
+    let s = if v.is_finite() { format!("{}", format!("{v:.5e}").parse::<f64>().unwrap_or(v)) } else { format!("{v}") };
+    if v >= 0.0 { format!("+{s}") } else { s }
 }
 
 /// A text table with columns padded to their widest cell (the last column
@@ -673,10 +671,10 @@ fn elements(desc: &Description, asm: &Assembly) -> Vec<ElementRow> {
                 (_, Some(s)) => format!("{} – {}", s.a.as_deref().unwrap_or("track"), s.b.as_deref().unwrap_or("track")),
             };
             let row: Vec<String> =
-                e.row.iter().zip(&asm.coords).filter(|(c, _)| **c != 0.0).map(|(c, q)| format!("{c:+}·{}", q.name)).collect();
+                e.row.iter().zip(&asm.coords).filter(|(c, _)| **c != 0.0).map(|(c, q)| format!("{}·{}", signed(*c), q.name)).collect();
             let mut row = row.join(" ");
             if e.curvature != 0.0 {
-                row.push_str(&format!(" {:+}·κ", e.curvature));
+                row.push_str(&format!(" {}·κ", signed(e.curvature)));
             }
             ElementRow {
                 name: e.name.clone(),
@@ -719,7 +717,7 @@ fn assumptions(desc: &Description, asm: &Assembly) -> Vec<String> {
     match contact {
         None => {
             a.push(
-                "Linear model (Wickens 2003, THEORY §3–4): A·q̈ + (B/V + D + G·V)·q̇ + (C + E)·q = Q(track), wheelsets in lateral \
+                "Linear model (Wickens 2003, §2.11, §6.4 and §9.2): A·q̈ + (B/V + D + G·V)·q̇ + (C + E)·q = Q(track), wheelsets in lateral \
                  displacement y and yaw ψ, other bodies in y, roll φ and yaw ψ as their freedoms allow."
                     .into(),
             );
@@ -774,7 +772,7 @@ fn assumptions(desc: &Description, asm: &Assembly) -> Vec<String> {
                 ),
             };
             a.push(format!(
-                "Nonlinear model (THEORY §6; Wickens §2.3, §3.5, §7.5–7.6) for large lateral motion, flange contact and creep \
+                "Nonlinear model (Wickens 2003, §2.3, §3.5, §7.5–7.6) for large lateral motion, flange contact and creep \
                  saturation: {geometry}."
             ));
             let tabled = c.wheel.is_some() || c.table.is_some();
@@ -899,7 +897,7 @@ fn coupling(desc: &Description, vars: &[Variable]) -> Vec<String> {
         c.push(format!("Tunable parameter {} [{unit}], may change between steps: {}", v.name, v.description));
     }
     c.push(
-        "Sign conventions (THEORY §1): x forward, y lateral (+y to the left), z down; yaw ψ positive when the front moves \
+        "Sign conventions: x forward, y lateral (+y to the left), z down; yaw ψ positive when the front moves \
          towards +y; roll φ such that a point a distance d below a centre of mass moves laterally by y − d·φ."
             .into(),
     );
@@ -924,4 +922,24 @@ fn coupling(desc: &Description, vars: &[Variable]) -> Vec<String> {
             .into(),
     );
     c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{num, signed};
+
+    #[test]
+    fn numbers_show_their_meaningful_digits() {
+        // The coach's semi-wheelbase 1.28 m as computed in a row (1.28 − 0
+        // in floating point), 0.8275 − 0.6, and 7/24: digits by hand.
+        assert_eq!(signed(1.2799999999999994), "+1.28");
+        assert_eq!(signed(-1.2799999999999994), "-1.28");
+        assert_eq!(signed(0.22750000000000004), "+0.2275");
+        assert_eq!(signed(7.0 / 24.0), "+0.291667");
+        assert_eq!(signed(0.140094), "+0.140094");
+        assert_eq!(signed(45.125), "+45.125");
+        // A value keeps the digits of the vehicle file (the coach's axle
+        // load (32000 + 2·2615 + 4·1813)·9.81/4 = 109092.105 N).
+        assert_eq!(num((32000.0 + 2.0 * 2615.0 + 4.0 * 1813.0) * 9.81 / 4.0), "109092.105");
+    }
 }

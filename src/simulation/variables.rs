@@ -3,17 +3,33 @@
 //! description alone, so the exporter (modelDescription.xml) and the running
 //! FMU (value references) always agree.
 
-use crate::vehicle::{Assembly, Description, Freedom};
+use crate::vehicle::{Assembly, Description, Freedom, Params, Value};
 
 /// FMI causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
     /// Set by the user before or (when tunable) between steps.
     Parameter,
+    /// A parameter defined in the vehicle file by a formula of other
+    /// parameters: it follows them and cannot be set (FMI 2.0
+    /// `calculatedParameter`, with no start value).
+    CalculatedParameter,
     /// Set by the host at every step.
     Input,
     /// Computed by the model.
     Output,
+}
+
+impl Causality {
+    /// The `causality` attribute in modelDescription.xml.
+    pub fn fmi_name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
 }
 
 /// FMI variability.
@@ -27,6 +43,18 @@ pub enum Variability {
     Continuous,
 }
 
+impl Variability {
+    /// The FMI name of the variability of a Real (see
+    /// [`Variable::fmi_variability`] for the spelling that depends on the type).
+    pub fn fmi_name(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
 /// The value type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarType {
@@ -34,6 +62,17 @@ pub enum VarType {
     Real,
     /// fmi2Boolean.
     Boolean,
+}
+
+impl VarType {
+    /// FMI's name of the type: the element inside a ScalarVariable, and the
+    /// suffix of `fmi2Get…`/`fmi2Set…`.
+    pub fn fmi_name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Boolean => "Boolean",
+        }
+    }
 }
 
 /// What a variable stands for inside the simulation.
@@ -175,10 +214,8 @@ impl Variable {
     /// the state over time; the FMI spelling then depends on the type.
     pub fn fmi_variability(&self) -> &'static str {
         match (self.variability, self.var_type) {
-            (Variability::Fixed, _) => "fixed",
-            (Variability::Tunable, _) => "tunable",
-            (Variability::Continuous, VarType::Real) => "continuous",
             (Variability::Continuous, VarType::Boolean) => "discrete",
+            (v, _) => v.fmi_name(),
         }
     }
 }
@@ -205,12 +242,29 @@ pub struct Variable {
     pub unit: String,
     /// One line on what it is.
     pub description: String,
-    /// Start value (parameters and inputs; None for outputs).
+    /// Start value (parameters and inputs; None for outputs). For a
+    /// calculated parameter it is the formula's value at the start values
+    /// of its sources: held in the value table, not declared in
+    /// modelDescription.xml (see [`Variable::declared_start`]).
     pub start: Option<f64>,
-    /// Smallest value allowed (the `min` attribute; inputs only).
+    /// Smallest value allowed (the `min` attribute): the inputs' ranges of
+    /// [`input_range`] and, for a parameter that is the whole value of a
+    /// field of the vehicle file, the range the vehicle's validation
+    /// enforces on that field ([`parameter_range`]); fmi2SetReal refuses a
+    /// value outside.
     pub min: Option<f64>,
-    /// Largest value allowed (the `max` attribute; inputs only).
+    /// Largest value allowed (the `max` attribute), as `min`.
     pub max: Option<f64>,
+    /// The scale of the variable's values (the `nominal` attribute), where
+    /// one is meaningful: the coordinates and their rates.
+    pub nominal: Option<f64>,
+    /// The formula of a calculated parameter, as written in the vehicle file.
+    pub formula: Option<String>,
+    /// For an independent parameter: the fields of the vehicle file whose
+    /// whole value it is, each with the range its validation applies
+    /// (`min` and `max` are their intersection), so that a refusal names
+    /// the field.
+    pub fields: Vec<(String, f64, f64)>,
     /// What it stands for.
     pub role: Role,
 }
@@ -232,6 +286,100 @@ pub fn input_range(role: Role) -> Option<(f64, f64)> {
     }
 }
 
+/// The fields of the vehicle file whose whole value is the independent
+/// parameter `name`, each with the range the vehicle's validation enforces
+/// on it (the parameter's `min` and `max` are their intersection) (`mass = "mb"`, a wheelset's
+/// default `mass = "m"`, `stiffness = "ky"` …): masses and inertias from
+/// [`crate::limits::MIN_MASS`] (or 0 for a body without that freedom),
+/// wheel dimensions, loads and creep coefficients within their limits,
+/// stiffnesses ≥ 0 unless the element has `allow_negative`, dampings ≥ 0.
+/// Empty when the parameter is the whole value of no such field (it enters
+/// only formulas, whose results are checked when initialisation ends).
+pub fn parameter_fields(desc: &Description, name: &str) -> Vec<(String, f64, f64)> {
+    use crate::limits::*;
+    let is = |v: &Value| matches!(v, Value::Expr(s) if s.trim() == name);
+    let opt = |v: &Option<Value>| v.as_ref().is_some_and(is);
+    let mut ranges: Vec<(String, f64, f64)> = Vec::new();
+    for (i, w) in desc.wheelset.iter().enumerate() {
+        let f = |field: &str| format!("wheelset[{i}] '{}'.{field}", w.name);
+        for (field, v, lo, hi) in [
+            ("mass", &w.mass, MIN_MASS, MAX_MASS),
+            ("yaw_inertia", &w.yaw_inertia, MIN_INERTIA, MAX_INERTIA),
+            ("spin_inertia", &w.spin_inertia, 0.0, MAX_INERTIA),
+            ("r0", &w.r0, MIN_WHEEL_DIMENSION, MAX_WHEEL_DIMENSION),
+            ("l", &w.l, MIN_WHEEL_DIMENSION, MAX_WHEEL_DIMENSION),
+            ("x", &w.x, -MAX_LENGTH, MAX_LENGTH),
+            ("lambda", &w.lambda, -MAX_CONICITY, MAX_CONICITY),
+            ("epsilon", &w.epsilon, -MAX_CONICITY, MAX_CONICITY),
+            ("delta0", &w.delta0, -MAX_CONTACT_ANGLE, MAX_CONTACT_ANGLE),
+            ("W", &w.axle_load, 0.0, MAX_AXLE_LOAD),
+            ("f11", &w.f11, 0.0, MAX_CREEP_COEFFICIENT),
+            ("f22", &w.f22, 0.0, MAX_CREEP_COEFFICIENT),
+            ("f23", &w.f23, -MAX_CREEP_COEFFICIENT, MAX_CREEP_COEFFICIENT),
+            ("f33", &w.f33, 0.0, MAX_CREEP_COEFFICIENT),
+        ] {
+            if is(v) {
+                ranges.push((f(field), lo, hi));
+            }
+        }
+    }
+    for (i, b) in desc.body.iter().enumerate() {
+        let f = |field: &str| format!("body[{i}] '{}'.{field}", b.name);
+        let lo = |f: Freedom, min: f64| if b.freedoms.contains(&f) { min } else { 0.0 };
+        for (field, v, lo, hi) in [
+            ("mass", &b.mass, lo(Freedom::Y, MIN_MASS), MAX_MASS),
+            ("roll_inertia", &b.roll_inertia, lo(Freedom::Phi, MIN_INERTIA), MAX_INERTIA),
+            ("yaw_inertia", &b.yaw_inertia, lo(Freedom::Psi, MIN_INERTIA), MAX_INERTIA),
+            ("x", &b.x, -MAX_LENGTH, MAX_LENGTH),
+        ] {
+            if is(v) {
+                ranges.push((f(field), lo, hi));
+            }
+        }
+    }
+    for (i, e) in desc.element.iter().enumerate() {
+        let f = |field: &str| format!("element[{i}] '{}'.{field}", e.name);
+        let k_lo = if e.allow_negative { -MAX_STIFFNESS } else { 0.0 };
+        if e.force_table.is_none() && opt(&e.stiffness) {
+            ranges.push((f("stiffness"), k_lo, MAX_STIFFNESS));
+        }
+        if e.damping_table.is_none() && opt(&e.damping) {
+            ranges.push((f("damping"), 0.0, MAX_DAMPING));
+        }
+        for (field, v) in [("series_stiffness", &e.series_stiffness), ("stop_stiffness", &e.stop_stiffness)] {
+            if opt(v) {
+                ranges.push((f(field), 0.0, MAX_STIFFNESS));
+            }
+        }
+    }
+    ranges
+}
+
+/// The `nominal` of a variable: the scale of a coordinate (1 mm of lateral
+/// displacement, 1 mrad of roll or yaw: the size of hunting and curving
+/// motions) and of its rate (that scale at about 10 rad/s, a hunting
+/// frequency); None for the others, whose scale depends on the vehicle.
+fn nominal_of(role: Role) -> Option<f64> {
+    const COORDINATE: f64 = 1e-3;
+    match role {
+        Role::Coordinate(_) => Some(COORDINATE),
+        Role::Rate(_) => Some(COORDINATE * 10.0),
+        _ => None,
+    }
+}
+
+impl Variable {
+    /// The start value written in modelDescription.xml: none for an output
+    /// or a calculated parameter (FMI 2.0 forbids a start with
+    /// `initial="calculated"`).
+    pub fn declared_start(&self) -> Option<f64> {
+        match self.causality {
+            Causality::CalculatedParameter | Causality::Output => None,
+            _ => self.start,
+        }
+    }
+}
+
 impl Variable {
     /// Checks `value` against the variable's range: a message with the
     /// value, the range and the unit when it lies outside (or is not finite).
@@ -239,9 +387,18 @@ impl Variable {
         if !value.is_finite() {
             return Err(format!("{value} is not a finite number"));
         }
+        let u = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
+        // A parameter: the field whose range it leaves, in the words of the
+        // vehicle's validation.
+        if let Some((field, lo, hi)) = self.fields.iter().find(|f| !(f.1..=f.2).contains(&value)) {
+            return Err(format!(
+                "{field}: {value:e}{u} is outside the allowed range {lo:e} … {hi:e}{u} (the field this parameter fills; min {} and max {} in modelDescription.xml)",
+                self.min.unwrap_or(*lo),
+                self.max.unwrap_or(*hi)
+            ));
+        }
         match (self.min, self.max) {
             (Some(lo), Some(hi)) if !(lo..=hi).contains(&value) => {
-                let u = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
                 Err(format!("{value}{u} is outside the valid range {lo} … {hi}{u} (the min and max of modelDescription.xml)"))
             }
             _ => Ok(()),
@@ -279,10 +436,22 @@ fn unit_of(f: Freedom) -> &'static str {
 
 /// Builds the variable table of `desc` (which must be valid).
 pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
+    let formulas = Params::formulas(desc);
     let mut out = Vec::new();
     let mut push = |name: String, causality, variability, unit: &str, description: String, start, role| {
         let vr = out.len() as u32;
-        let range = input_range(role);
+        let fields = match role {
+            Role::VehicleParameter(_) if causality == Causality::Parameter => parameter_fields(desc, &name),
+            _ => Vec::new(),
+        };
+        let range = match role {
+            Role::VehicleParameter(_) => fields.iter().map(|f| (f.1, f.2)).reduce(|a, b| (a.0.max(b.0), a.1.min(b.1))),
+            _ => input_range(role),
+        };
+        let formula = match role {
+            Role::VehicleParameter(_) => formulas.get(&name).map(|f| f.text.clone()),
+            _ => None,
+        };
         out.push(Variable {
             vr,
             name,
@@ -299,6 +468,9 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
             start,
             min: range.map(|r| r.0),
             max: range.map(|r| r.1),
+            nominal: nominal_of(role),
+            formula,
+            fields,
             role,
         });
     };
@@ -386,7 +558,14 @@ pub fn variables(desc: &Description, asm: &Assembly) -> Vec<Variable> {
     }
     for (k, (name, _)) in asm.params.iter().enumerate() {
         let spec = &desc.parameters[name];
-        push(name.to_string(), Parameter, Fixed, &spec.unit, spec.description.clone(), asm.params.get(name), Role::VehicleParameter(k));
+        let (causality, description) = match formulas.get(name) {
+            Some(f) => {
+                let what = if spec.description.is_empty() { String::new() } else { format!("{}; ", spec.description) };
+                (CalculatedParameter, format!("{what}calculated: {} (follows the parameters it names; cannot be set)", f.text))
+            }
+            None => (Parameter, spec.description.clone()),
+        };
+        push(name.to_string(), causality, Fixed, &spec.unit, description, asm.params.get(name), Role::VehicleParameter(k));
     }
     for i in 0..asm.coords.len() {
         let n = coordinate_variable_name(asm, i);
