@@ -325,13 +325,22 @@ fn what_may_be_set_depends_on_causality_variability_and_state() {
     assert_eq!(s.set_real(&[speed], &[-1.0]), ERROR);
     s.log.expect_last(ERROR, &["fmi2SetReal", "'V'", "must be a finite number > 0 m/s"]);
     assert_eq!(s.reset(), OK);
-    // A parameter value that gives no valid vehicle is refused when
-    // initialisation ends, with the simulation's reason.
-    assert_eq!(s.set_real(&[fmu.vr("m")], &[-5.0]), OK);
-    assert_eq!(s.enter(), OK);
-    assert_eq!(s.exit(), ERROR);
-    s.log.expect_last(ERROR, &["fmi2ExitInitializationMode", "invalid vehicle", "mass", "must be > 0"]);
+    // A parameter that is a field's whole value carries that field's range:
+    // refused at fmi2SetReal, naming the field.
+    assert_eq!(s.set_real(&[fmu.vr("m")], &[-5.0]), ERROR);
+    s.log.expect_last(ERROR, &["fmi2SetReal", "'m'", ".mass: ", "outside the allowed range"]);
     assert_eq!(s.reset(), OK);
+    // A parameter that only enters formulas has no range of its own (the
+    // coach's ky_p, with ky1 = 2*ky_p): a value that gives no valid vehicle is
+    // refused when initialisation ends, with the simulation's reason.
+    {
+        let coach = Fmu::new("manchester-coach");
+        let c = Slave::new(&coach, "formula source");
+        assert_eq!(c.set_real(&[coach.vr("ky_p")], &[-5.0]), OK);
+        assert_eq!(c.enter(), OK);
+        assert_eq!(c.exit(), ERROR);
+        c.log.expect_last(ERROR, &["fmi2ExitInitializationMode", "invalid vehicle", ".stiffness"]);
+    }
     // Reset restores the start values.
     s.init(&[], None);
     assert_eq!(s.reals(&[kyd, speed]), [0.70e6, 30.0]);
@@ -888,7 +897,7 @@ fn log_categories_are_honoured() {
     assert_eq!(s.set_debug_logging(true, &["logAll"]), OK);
     assert_eq!(s.do_step(H, H), OK);
     let all = s.log.take();
-    assert!(all.iter().any(|m| m.category == "logAll" && m.text.contains("fmi2DoStep")), "{all:?}");
+    assert!(all.iter().any(|m| m.category == "logCalls" && m.text.contains("fmi2DoStep")), "{all:?}");
     // Off again, by name and all at once (no categories).
     assert_eq!(s.set_debug_logging(false, &["logAll", "logEvents"]), OK);
     s.log.take();
@@ -909,7 +918,10 @@ fn log_categories_are_honoured() {
 
     // An unknown category is an error that names it and the known ones.
     assert_eq!(s.set_debug_logging(true, &["logEvents", "logEverything"]), ERROR);
-    s.log.expect_last(ERROR, &["fmi2SetDebugLogging", "unknown log category 'logEverything'", "logStatusError, logEvents, logAll"]);
+    s.log.expect_last(
+        ERROR,
+        &["fmi2SetDebugLogging", "unknown log category 'logEverything'", "logStatusError, logStatusWarning, logEvents, logCalls, logAll"],
+    );
     s.log.assert_formats();
 }
 

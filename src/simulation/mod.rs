@@ -780,7 +780,11 @@ impl Simulation {
     fn prepare(&mut self) -> Result<(), SimError> {
         let mut desc = self.desc.clone();
         for (v, val) in self.vars.iter().zip(&self.state.values) {
-            if let Role::VehicleParameter(k) = v.role {
+            // A calculated parameter's formula stands: its value follows its
+            // sources (after a reset its stored value may be an older one).
+            if let Role::VehicleParameter(k) = v.role
+                && v.causality == Causality::Parameter
+            {
                 let name = &self.param_names[k];
                 // Keep expressions that still evaluate to the value (so that the
                 // resources written back stay readable); else write the number.

@@ -18,10 +18,10 @@ mod validate;
 
 pub use assembly::{Assembly, Body, Characteristic, Coordinate, Element, NonlinearElement, Wheelset};
 pub use description::{
-    BodySpec, ContactSpec, Description, Direction, ElementKind, ElementSpec, Freedom, ModelKind, OneOrMany, ParameterSpec, SolverMethod,
-    SolverSpec, Value, WheelsetSpec,
+    BodySpec, ContactSpec, Description, Direction, ElementKind, ElementSpec, Freedom, Metadata, ModelKind, OneOrMany, ParameterSpec,
+    SolverMethod, SolverSpec, Value, WheelsetSpec,
 };
-pub use params::Params;
+pub use params::{Formula, Params};
 
 use std::path::Path;
 

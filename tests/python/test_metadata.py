@@ -86,6 +86,14 @@ def test_axle_load_follows_the_masses(export):
         assert h.get("W") == pytest.approx(by_hand, rel=1e-15)
         h.s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
         assert np.isfinite(h.get("wheelset[1].y"))
+        # After fmi2Reset the formula still stands: a new mb gives a new W
+        # in the model (read back after initialisation, when the model has
+        # been rebuilt from the description), by hand again.
+        h.s.reset()
+        h.initialization_mode()
+        h.set("mb", 40000.0)
+        h.s.exitInitializationMode()
+        assert h.get("W") == pytest.approx((40000.0 + 2 * mf + 4 * m) * 9.81 / 4, rel=1e-15)
     finally:
         h.close()
 

@@ -79,8 +79,11 @@ def test_the_fmu_runs_its_embedded_curve(export, track_file, model):
     assert np.abs(ay[steady] - expected).max() < 0.02 * expected, (ay[steady].min(), ay[steady].max(), expected)
     # The whole vehicle's lateral balance (see the module docstring).
     start = {v.name: float(v.start) for v in read_model_description(fmu).modelVariables
-             if v.name in ("mb", "mf", "m", "W", "epsilon", "l")}
+             if v.name in ("mb", "mf", "m", "epsilon", "l")}
     mass = start["mb"] + 2 * start["mf"] + 4 * start["m"]
+    # W is a calculatedParameter (no start value): the file's formula
+    # W = (mb + 2 mf + 4 m)·g/4, the four axles sharing the whole weight.
+    start["W"] = mass * G / 4
     if model == "linear":
         contact = sum(res[n][steady] for n in per_wheel)
         contact -= sum(start["W"] * start["epsilon"] / start["l"] * res[n][steady] for n in per_axle)
