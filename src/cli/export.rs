@@ -2,7 +2,7 @@
 
 use super::CliResult;
 use super::common::VehicleArgs;
-use railfmu::export;
+use railfmu::export::{self, Platform};
 use railfmu::track::TrackSpec;
 use std::path::{Path, PathBuf};
 
@@ -14,9 +14,20 @@ pub struct Args {
     /// Output file (default: <vehicle name>.fmu in the current folder).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
-    /// The railfmu shared library to package (default: librailfmu.so next to this program).
-    #[arg(long)]
+    /// The linux64 binary to package (default: $RAILFMU_LIBRARY, else the
+    /// portable build of `bash scripts/build-linux64.sh` in target/, else the
+    /// release librailfmu.so next to this program, with a warning).
+    #[arg(long, value_name = "FILE")]
     pub library: Option<PathBuf>,
+    /// The win64 binary (a DLL) to package (default: $RAILFMU_LIBRARY_WIN64,
+    /// else the build of `bash scripts/build-win64.sh` in target/, if any).
+    #[arg(long, value_name = "FILE")]
+    pub library_win64: Option<PathBuf>,
+    /// The platforms to package, separated by commas: linux64 (always) and
+    /// win64. Each must have a binary, else the export is refused naming the
+    /// command that builds it (default: every platform whose binary is found).
+    #[arg(long, value_name = "LIST")]
+    pub platforms: Option<String>,
     /// Also write modelDescription.xml to this file.
     #[arg(long, value_name = "FILE")]
     pub model_description: Option<PathBuf>,
@@ -68,8 +79,27 @@ pub fn run(args: &Args) -> CliResult {
     if let Some(p) = &args.model_description {
         export::write::check_target(p).map_err(|err| format!("--model-description: cannot write {}: {err}", p.display()))?;
     }
-    let lib = export::find_library(args.library.as_deref());
-    let e = export::write_fmu_in(&desc, &args.vehicle.base_dir(), &lib, &out)?;
+    let asked = args.platforms.as_deref().map(export::parse_platforms).transpose()?;
+    let found = export::find_binaries(|p| match p {
+        Platform::Win64 => args.library_win64.clone(),
+        _ => args.library.clone(),
+    });
+    let binaries = export::choose_binaries(asked.as_deref(), found)?;
+    for w in binaries.iter().filter_map(|b| b.warning.as_ref()) {
+        eprintln!("warning: {w}");
+    }
+    let paths: Vec<(Platform, PathBuf)> = binaries.iter().map(|b| (b.platform, b.path.clone())).collect();
+    let e = export::write_fmu_with(&desc, &args.vehicle.base_dir(), &paths, &out).map_err(|e| {
+        // A binary the user named: the error names the option or variable.
+        let named = |folder: &str| binaries.iter().find(|b| b.platform.folder() == folder).and_then(|b| b.named_by());
+        match &e {
+            export::ExportError::Library { platform, .. } | export::ExportError::Binary { platform, .. } => match named(platform) {
+                Some(by) => format!("{by}: {e}"),
+                None => e.to_string(),
+            },
+            _ => e.to_string(),
+        }
+    })?;
     if let Some(p) = &args.model_description {
         // The description as the FMU holds it (paths rewritten), so that the
         // file's GUID is the FMU's.
@@ -81,6 +111,14 @@ pub fn run(args: &Args) -> CliResult {
         Some(t) => format!(", with a track of {} sections", t.sections.len()),
         None => String::new(),
     };
-    println!("wrote {} (vehicle {}, {} variables{track}, GUID {})", e.path.display(), desc.name, e.variables, e.guid);
+    let platforms: Vec<&str> = e.platforms.iter().map(|p| p.folder()).collect();
+    println!(
+        "wrote {} (vehicle {}, {} variables{track}, GUID {}; binaries for {})",
+        e.path.display(),
+        desc.name,
+        e.variables,
+        e.guid,
+        platforms.join(", ")
+    );
     Ok(())
 }
