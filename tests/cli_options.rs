@@ -17,6 +17,8 @@
 //! counts as ignored. (A value printed in another form, e.g. 1e-3 as
 //! 0.001, escapes that check; the cases avoid reference outputs that echo.)
 
+mod hostile_common;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -476,7 +478,9 @@ fn model_description() {
 }
 
 /// Input files shared by the cases: a track file, a copy of the FMU
-/// library with one byte more, an exported FMU.
+/// library with one byte more, a win64 DLL written byte by byte (a PE32+
+/// x86-64 DLL exporting the 34 FMI functions, which export checks by
+/// reading it and never runs), an exported FMU.
 fn fixtures() -> PathBuf {
     static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
     DIR.get_or_init(|| {
@@ -490,6 +494,7 @@ fn fixtures() -> PathBuf {
         let mut lib = std::fs::read(exe().with_file_name("librailfmu.so")).unwrap();
         lib.push(0);
         std::fs::write(dir.join("librailfmu.so"), lib).unwrap();
+        std::fs::write(dir.join("railfmu.dll"), hostile_common::pe_dll(&railfmu::export::inspect::FMI2_CS_FUNCTIONS, true)).unwrap();
         let fmu = dir.join("vehicle.fmu");
         let out = Command::new(exe()).args(["export", VEHICLE, "-o"]).arg(&fmu).output().unwrap();
         assert!(out.status.success(), "export for the fixtures failed: {}", String::from_utf8_lossy(&out.stderr));
@@ -502,10 +507,23 @@ fn fixtures() -> PathBuf {
 fn export() {
     let f = fixtures();
     let b = s(&["export", VEHICLE]);
+    let dll = f.join("railfmu.dll").to_string_lossy().into_owned();
+    let with_dll = plus(&b, &["--library-win64", &dll]);
     let mut cases = vehicle_cases(&b);
     cases.extend([
         add("--output", &b, &["--output", "other.fmu"]),
         add("--library", &b, &["--library", &f.join("librailfmu.so").to_string_lossy()]),
+        // Against the default, which packages a win64 build if target/ has one, else none.
+        add("--library-win64", &b, &["--library-win64", &dll]),
+        // With a DLL named, linux64 alone leaves it out (and is refused,
+        // naming --platforms, since the named DLL would be ignored) …
+        add("--platforms", &with_dll, &["--platforms", "linux64"]),
+        // … and with both the DLL goes in: against the export without it.
+        Case {
+            option: "--platforms",
+            reference: s(&["export", VEHICLE, "--platforms", "linux64"]),
+            variant: plus(&with_dll, &["--platforms", "linux64,win64"]),
+        },
         add("--model-description", &b, &["--model-description", "md.xml"]),
         add("--track", &b, &["--track", &f.join("track.toml").to_string_lossy()]),
     ]);
