@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# Builds railfmu in release (the CLI and the FMU library) and makes the
+# Builds railfmu in release (the CLI and the FMU library), makes the
 # Python environment in .venv (fmpy, ecospy, pytest, numpy, matplotlib,
-# dask with distributed, tqdm) if it is not there yet.
-# Safe to run again: it only does what is missing.
+# dask with distributed, tqdm, fmu-manipulation-toolbox) if it is not there
+# yet, then the binaries that `railfmu export` ships in an FMU:
+#   linux64  scripts/build-linux64.sh  (glibc 2.17 symbols, stripped)
+#   win64    scripts/build-win64.sh    (cross-built DLL, stripped)
+# so that `railfmu export` writes both platforms. RAILFMU_SKIP_WIN64=1 skips
+# the Windows build (its cross tool chain comes from Debian's packages).
+# Safe to run again: it only does what is missing or changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,8 +28,9 @@ cargo build --release --locked
 PY=${PYTHON:-python3}
 # What the tests and examples import; an existing .venv that lacks any of
 # them (an older checkout's) gets them added, nothing else is touched.
-modules=(fmpy ecospy pytest numpy matplotlib dask distributed tqdm)
-packages=("fmpy==0.3.32" "ecospy==0.7.2" "pytest>=8" numpy matplotlib "dask[distributed]==2026.11.0" "tqdm>=4.66")
+modules=(fmpy ecospy pytest numpy matplotlib dask distributed tqdm fmu_manipulation_toolbox)
+packages=("fmpy==0.3.32" "ecospy==0.7.2" "pytest>=8" numpy matplotlib "dask[distributed]==2026.11.0" "tqdm>=4.66"
+    "fmu-manipulation-toolbox==2.0")
 have_all='import importlib.util, sys; sys.exit(any(importlib.util.find_spec(m) is None for m in sys.argv[1:]))'
 if [ ! -x .venv/bin/python ]; then
     echo "setup: creating .venv" >&2
@@ -37,4 +43,14 @@ fi
 
 if [ ! -e /usr/lib/x86_64-linux-gnu/libtbb.so.12 ] && ! ldconfig -p 2>/dev/null | grep -q libtbb.so.12; then
     echo "setup: warning: libtbb.so.12 not found; ecospy needs it (apt-get install libtbb12)" >&2
+fi
+
+# The shipped binaries (each script prints the path of its binary last).
+bash scripts/build-linux64.sh >/dev/null
+if [ "${RAILFMU_SKIP_WIN64:-0}" = 1 ]; then
+    echo "setup: RAILFMU_SKIP_WIN64=1: no win64 binary built; exported FMUs hold linux64 only" >&2
+elif [ -f scripts/build-win64.sh ]; then
+    bash scripts/build-win64.sh >/dev/null
+else
+    echo "setup: scripts/build-win64.sh is not in this checkout: no win64 binary built" >&2
 fi
