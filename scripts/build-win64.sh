@@ -77,7 +77,9 @@ CARGO_ENCODED_RUSTFLAGS=$(IFS=$'\x1f'; printf '%s' "${flags[*]}")
 export CARGO_ENCODED_RUSTFLAGS
 export CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=$linker
 
-args=(build --profile fmu --lib --no-default-features --locked --target "$target")
+# The cdylib alone (not the rlib beside it), so that LTO sees only what
+# the exported FMI functions reach.
+args=(rustc --profile fmu --lib --crate-type cdylib --no-default-features --locked --target "$target")
 start=$(date +%s)
 if [ "$use_rustup" = 1 ]; then
     say "rustup toolchain $(rustc -V | cut -d' ' -f2) with its $target standard library"

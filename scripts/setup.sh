@@ -49,8 +49,6 @@ fi
 bash scripts/build-linux64.sh >/dev/null
 if [ "${RAILFMU_SKIP_WIN64:-0}" = 1 ]; then
     echo "setup: RAILFMU_SKIP_WIN64=1: no win64 binary built; exported FMUs hold linux64 only" >&2
-elif [ -f scripts/build-win64.sh ]; then
-    bash scripts/build-win64.sh >/dev/null
 else
-    echo "setup: scripts/build-win64.sh is not in this checkout: no win64 binary built" >&2
+    bash scripts/build-win64.sh >/dev/null
 fi

@@ -115,20 +115,20 @@ say "wine start-up (host.exe printing its usage): $(python3 -c "print(f'{$(date 
 
 # --- the FMUs -----------------------------------------------------------------------
 P=data/profiles
-"$cli" export -o "$out/default.fmu" --library "$so" >/dev/null
-"$cli" export manchester-coach --wheel $P/MBench_S1002_v3.prw --rail $P/MBench_UIC60_v3.prr -o "$out/coach.fmu" --library "$so" >/dev/null
+both=(--library "$so" --library-win64 "$dll" --platforms linux64,win64)
+"$cli" export -o "$out/default.fmu" "${both[@]}" >/dev/null
+"$cli" export manchester-coach --wheel $P/MBench_S1002_v3.prw --rail $P/MBench_UIC60_v3.prr -o "$out/coach.fmu" "${both[@]}" >/dev/null
 
 python3 - "$out" "$dll" <<'EOF'
 import sys, zipfile, pathlib, urllib.parse
 out, dll = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
 for name in ("default", "coach"):
     fmu = out / f"{name}.fmu"
-    # Until `railfmu export --platforms` puts it there: add the DLL by hand.
-    with zipfile.ZipFile(fmu, "a", zipfile.ZIP_DEFLATED) as z:
-        if "binaries/win64/railfmu.dll" not in z.namelist():
-            z.write(dll, "binaries/win64/railfmu.dll")
+    # railfmu export put both binaries in (--platforms linux64,win64): the
+    # DLL must be the one built, byte for byte.
     with zipfile.ZipFile(fmu) as z:
         names = z.namelist()
+        assert z.read("binaries/win64/railfmu.dll") == dll.read_bytes(), f"{fmu}: win64 binary is not {dll}"
         bad = [n for n in names if "bcryptprimitives" in n.lower()]
         assert not bad, f"{fmu} holds the test shim: {bad}"
         for b in ("binaries/linux64/railfmu.so", "binaries/win64/railfmu.dll", "modelDescription.xml"):

@@ -17,7 +17,8 @@
 //!   binaries of [`PLATFORMS`] that [`find_binaries`] finds (the portable,
 //!   stripped builds of `scripts/build-linux64.sh` and
 //!   `scripts/build-win64.sh` first), each checked by reading it before it
-//!   is packaged ([`write_fmu_with`]).
+//!   is packaged ([`write_fmu_with`]);
+//! - `model.png`, the icon FMI 2.0 lets a tool show (fmu-template/).
 //!
 //! No file of the FMU holds a path of the machine that built it (the
 //! build scripts remap them in the binaries too). The file appears atomically and only
@@ -606,6 +607,8 @@ pub fn write_fmu_with(desc: &Description, base_dir: &Path, binaries: &[(Platform
         ("modelDescription.xml".into(), model_description(desc, &vars, &guid).into_bytes()),
         ("documentation/index.html".into(), documentation_html(desc, &vars, &guid).into_bytes()),
         ("documentation/LICENSE.txt".into(), include_bytes!("../../fmu-template/LICENSE.txt").to_vec()),
+        // FMI 2.0's optional icon at the archive root.
+        ("model.png".into(), model_description::ICON.to_vec()),
     ];
     let mut platforms = Vec::new();
     for (platform, path) in binaries {

@@ -174,6 +174,15 @@ def test_metadata_attributes_are_filled(export):
     assert md.version and re.fullmatch(r"\d+\.\d+\.\d+", md.version)
 
 
+def test_the_icon_is_a_png_at_the_archive_root(export):
+    with zipfile.ZipFile(export("manchester-coach")) as z:
+        icon = z.read("model.png")
+    # PNG signature, then the IHDR chunk with the width and height.
+    assert icon[:8] == b"\x89PNG\r\n\x1a\n" and icon[12:16] == b"IHDR"
+    width, height = int.from_bytes(icon[16:20], "big"), int.from_bytes(icon[20:24], "big")
+    assert (width, height) == (128, 128)
+
+
 def test_the_documentation_stands_alone(export):
     """No reference to files outside the FMU and no float noise (a number
     with 10 or more decimals) in the page or the vehicle file."""
