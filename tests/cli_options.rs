@@ -455,6 +455,7 @@ fn simulate() {
         add("--cant", &b, &["--cant", "0.05"]),
         add("--start", &b, &["--start", "wheelset[2].y_start=0.002"]),
         add("--output", &b, &["--output", "run.csv"]),
+        add("--outputs", &b, &["--outputs", "wheelset[*].y"]),
         add("--plot", &b, &["--plot", "run.svg"]),
         add("--ramp", &b, &["--ramp", "5"]),
         add("--speed-profile", &b, &["--speed-profile", &fixtures().join("speed.csv").to_string_lossy()]),

@@ -64,6 +64,12 @@ pub struct Args {
     /// Start value of a parameter or coordinate, e.g. --start wheelset[1].y_start=0.003 (repeatable).
     #[arg(long = "start", value_name = "NAME=VALUE")]
     pub start: Vec<String>,
+    /// Output columns to write, comma-separated names or patterns with `*`
+    /// (e.g. --outputs 'wheelset[*].y,body.ay'); `time`, `s` and `V` are
+    /// always written. Default: every output. A pattern that matches no
+    /// output is refused (`railfmu model-description VEHICLE` lists them).
+    #[arg(long, value_name = "PATTERNS")]
+    pub outputs: Option<String>,
     /// CSV output file (default: standard output).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -71,6 +77,60 @@ pub struct Args {
     /// (and Y/Q for the nonlinear model), .png or .svg.
     #[arg(long)]
     pub plot: Option<PathBuf>,
+}
+
+/// Which outputs `--outputs` selects: each comma-separated pattern (`*`
+/// matches any run of characters, everything else itself) must match at
+/// least one output name.
+fn select_outputs(all: &[(String, u32)], patterns: &str) -> Result<Vec<bool>, String> {
+    let mut chosen = vec![false; all.len()];
+    for p in patterns.split(',').map(str::trim) {
+        if p.is_empty() {
+            return Err(format!(
+                "--outputs '{patterns}': an empty pattern (expected names or patterns such as 'wheelset[*].y', comma-separated)"
+            ));
+        }
+        let mut any = false;
+        for (c, (name, _)) in chosen.iter_mut().zip(all) {
+            if glob_match(p, name) {
+                *c = true;
+                any = true;
+            }
+        }
+        if !any {
+            return Err(format!(
+                "--outputs: '{p}' matches no output of this vehicle (`railfmu model-description VEHICLE` lists them; `*` matches any text)"
+            ));
+        }
+    }
+    Ok(chosen)
+}
+
+/// `*`-only wildcard match of the whole name.
+fn glob_match(pattern: &str, name: &str) -> bool {
+    let parts: Vec<&str> = pattern.split('*').collect();
+    if parts.len() == 1 {
+        return pattern == name;
+    }
+    let (first, last) = (parts[0], parts[parts.len() - 1]);
+    if !name.starts_with(first) || name.len() < first.len() + last.len() || !name.ends_with(last) {
+        return false;
+    }
+    let mut rest = &name[first.len()..name.len() - last.len()];
+    for mid in &parts[1..parts.len() - 1] {
+        match rest.find(mid) {
+            Some(i) => rest = &rest[i + mid.len()..],
+            None => return false,
+        }
+    }
+    true
+}
+
+/// The outputs `--plot` draws: wheelset displacements, the bodies' lateral
+/// accelerations and the wheels' Y/Q.
+fn plotted(name: &str) -> bool {
+    (name.starts_with("wheelset[") && (name.ends_with("].y") || name.ends_with(".YQ")))
+        || (name.ends_with(".ay") && !name.starts_with("wheelset["))
 }
 
 /// Runs the command.
@@ -123,13 +183,25 @@ pub fn run(args: &Args) -> CliResult {
     }
     sim.setup_experiment(Some(args.tolerance), 0.0)?;
     sim.initialize()?;
-    let outputs: Vec<(String, u32)> =
+    let all: Vec<(String, u32)> =
         sim.variables().iter().filter(|v| v.causality == Causality::Output).map(|v| (v.name.clone(), v.vr)).collect();
+    let written = match &args.outputs {
+        Some(patterns) => select_outputs(&all, patterns)?,
+        None => vec![true; all.len()],
+    };
+    // What is read at every step: the written columns and, with --plot,
+    // the plotted ones (the plot shows its series whatever the CSV holds).
+    let outputs: Vec<(String, u32, bool)> = all
+        .into_iter()
+        .zip(written)
+        .filter(|((name, _), w)| *w || (args.plot.is_some() && plotted(name)))
+        .map(|((name, vr), w)| (name, vr, w))
+        .collect();
     let v_ref = sim.vr("V").ok_or("the simulation has no input V")?;
     let mut rows: Vec<Vec<f64>> = Vec::new();
     let record = |sim: &mut Simulation, rows: &mut Vec<Vec<f64>>| -> CliResult {
         let mut r = vec![sim.time(), sim.distance(), sim.value(v_ref)?];
-        for (_, vr) in &outputs {
+        for (_, vr, _) in &outputs {
             r.push(sim.value(*vr)?);
         }
         rows.push(r);
@@ -164,12 +236,22 @@ pub fn run(args: &Args) -> CliResult {
         Some(p) => Box::new(std::io::BufWriter::new(std::fs::File::create(p).map_err(|e| format!("cannot write {}: {e}", p.display()))?)),
         None => Box::new(std::io::stdout().lock()),
     };
-    let header: Vec<&str> = ["time", "s", "V"].into_iter().chain(outputs.iter().map(|(n, _)| n.as_str())).collect();
-    writeln!(out, "{}", header.join(","))?;
+    let header: Vec<&str> = ["time", "s", "V"].into_iter().chain(outputs.iter().map(|(n, _, _)| n.as_str())).collect();
+    // The columns of the CSV: time, s, V and the written outputs.
+    let columns: Vec<usize> = (0..3).chain(outputs.iter().enumerate().filter(|(_, o)| o.2).map(|(j, _)| j + 3)).collect();
+    let names: Vec<&str> = columns.iter().map(|&j| header[j]).collect();
+    writeln!(out, "{}", names.join(","))?;
     // The same `{:e}` text as formatting each number, through one reused buffer.
     let mut row = railfmu::simulation::csv::RowWriter::default();
+    let mut picked = Vec::with_capacity(columns.len());
     for r in &rows {
-        row.write(&mut out, r)?;
+        if columns.len() == r.len() {
+            row.write(&mut out, r)?;
+        } else {
+            picked.clear();
+            picked.extend(columns.iter().map(|&j| r[j]));
+            row.write(&mut out, &picked)?;
+        }
     }
     out.flush()?;
     if let Some(p) = &args.plot {
@@ -318,5 +400,31 @@ fn read_profile(path: &std::path::Path, stop_time: f64) -> Result<Vec<(f64, f64)
             "{name}: the rows span {t0} … {t1} s; they must cover the run, from t <= 0 to t >= {stop_time} s (--stop-time, in whole --step), with at least two rows"
         )),
         _ => unreachable!("first and last exist together"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stars_match_any_text_and_nothing_else_is_special() {
+        assert!(glob_match("wheelset[*].y", "wheelset[12].y"));
+        assert!(!glob_match("wheelset[*].y", "wheelset[1].y_rate"));
+        assert!(glob_match("*", "body.ay"));
+        assert!(glob_match("*.ay", "f1.ay"));
+        assert!(glob_match("w*l*Fy", "wheelset[1].left.Fy"));
+        assert!(!glob_match("a*a", "a"));
+        assert!(glob_match("body.ay", "body.ay") && !glob_match("body.ay", "body.ayy"));
+    }
+
+    #[test]
+    fn every_pattern_must_match_an_output() {
+        let all: Vec<(String, u32)> = ["wheelset[1].y", "wheelset[2].y", "body.ay"].iter().map(|n| (n.to_string(), 0)).collect();
+        assert_eq!(select_outputs(&all, "wheelset[*].y").unwrap(), [true, true, false]);
+        assert_eq!(select_outputs(&all, " body.ay , wheelset[2].y").unwrap(), [false, true, true]);
+        let e = select_outputs(&all, "wheelset[*].y,bogie.ay").unwrap_err();
+        assert!(e.contains("'bogie.ay' matches no output"), "{e}");
+        assert!(select_outputs(&all, "body.ay,").unwrap_err().contains("empty pattern"));
     }
 }
