@@ -44,3 +44,21 @@ fn a_pattern_without_a_match_is_refused_by_name() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("--outputs") && err.contains("'bogie.ay' matches no output"), "{err}");
 }
+
+/// `--start` on a calculated parameter (the coach's W = (mb + 2*mf + 4*m)*9.81/4)
+/// is refused with its formula, not accepted and dropped; its source is taken.
+#[test]
+fn a_calculated_parameter_is_refused_at_start_and_its_source_is_taken() {
+    let dir = std::env::temp_dir();
+    let base = ["simulate", "manchester-coach", "--stop-time", "0.01"];
+    let mut args = base.to_vec();
+    args.extend(["--start", "W=150000"]);
+    let out = railfmu_in(&dir, &args);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("'W'") || err.contains("W "), "{err}");
+    assert!(err.contains("calculated parameter") && err.contains("(mb + 2*mf + 4*m)*9.81/4"), "{err}");
+    let mut args = base.to_vec();
+    args.extend(["--start", "mb=48000"]);
+    ok(&railfmu_in(&dir, &args), "--start mb");
+}

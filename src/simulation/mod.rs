@@ -470,7 +470,7 @@ impl Simulation {
     }
 
     /// Sets a real variable. Fixed parameters can be set only before
-    /// [`Simulation::initialize`]; outputs never. An input must lie in its
+    /// [`Simulation::initialize`]; outputs and calculated parameters never. An input must lie in its
     /// range ([`Variable::min`] … [`Variable::max`]: the speed V from
     /// [`crate::limits::MIN_SPEED`] to [`crate::limits::MAX_SPEED`]); when V changes while the nonlinear model
     /// runs, the wheelsets' spin Ω is kept (their spin deviations from
@@ -480,6 +480,16 @@ impl Simulation {
         let var = self.variable(vr, VarType::Real)?;
         if var.causality == Causality::Output {
             return Err(SimError::NotSettable(var.name.clone(), "it is an output".into()));
+        }
+        if var.causality == Causality::CalculatedParameter {
+            return Err(SimError::NotSettable(
+                var.name.clone(),
+                format!(
+                    "it is a calculated parameter, {} = {}, which follows the parameters it names; set those instead",
+                    var.name,
+                    var.formula.as_deref().unwrap_or("?")
+                ),
+            ));
         }
         if var.variability == Variability::Fixed && self.state.initialized {
             return Err(SimError::NotSettable(var.name.clone(), "it is a fixed parameter and initialisation has ended".into()));
