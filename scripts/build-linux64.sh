@@ -55,4 +55,8 @@ echo "build-linux64: built in $(($(date +%s) - start)) s" >&2
 
 [ -f "$OUT" ] || { echo "build-linux64: $OUT is missing after the build" >&2; exit 1; }
 bash scripts/check-glibc.sh "$OUT" "$GLIBC" >&2
+# cargo has just found the binary current with the source: say so by its
+# time, so that export's "older than the release build" warning (which a
+# mere relink of the release library would otherwise trigger) stays true.
+touch "$OUT"
 echo "$OUT"

@@ -90,4 +90,7 @@ else
 fi
 say "done in $(($(date +%s) - start)) s"
 [ -f "$dll" ] || { say "the build ended without $dll"; exit 1; }
+# cargo has just found the DLL current with the source: say so by its time
+# (export warns about a build older than the release library).
+touch "$dll"
 echo "$dll"
