@@ -134,3 +134,13 @@ proptest! {
         prop_assert_eq!(s.in_range, y.abs() <= 0.01 + 1e-15);
     }
 }
+
+/// Found by `hertz_and_kalker_never_panic` in CI: a huge load on nearly flat
+/// bodies overflowed the semi-axes to infinity and was returned as `Ok`.
+#[test]
+fn hertz_refuses_a_patch_beyond_f64() {
+    let err = hertz::hertz(1.277954740248927e-86, 4.586917469113347e-88, 5.944841412895396e240, 210e9, 0.28).unwrap_err();
+    assert!(err.to_string().contains("normal force"), "{err}");
+    // An ordinary case on either side still works.
+    assert!(hertz::hertz(1.0 / 0.46, 1.0 / 0.3, 1e5, 210e9, 0.28).is_ok());
+}

@@ -144,5 +144,12 @@ pub fn hertz(k_x: f64, k_y: f64, n: f64, e: f64, nu: f64) -> Result<HertzContact
     if !(nu > -1.0 && nu < 0.5 + 1e-12) {
         return bad("Poisson's ratio", nu, "−1 < ν ≤ 0.5");
     }
-    Ok(HertzShape::from_curvatures(k_x, k_y)?.load(n, contact_modulus(e, nu)))
+    let contact = HertzShape::from_curvatures(k_x, k_y)?.load(n, contact_modulus(e, nu));
+    let finite = [contact.a, contact.b, contact.approach, contact.max_pressure].iter().all(|v| v.is_finite());
+    if !finite {
+        // Extreme ratios of load to curvature (for example 1e240 N on
+        // curvatures of 1e-86 1/m) put the semi-axes beyond f64.
+        return bad("normal force", n, "N small enough against the curvatures for a finite patch (semi-axes and pressure overflow f64)");
+    }
+    Ok(contact)
 }
