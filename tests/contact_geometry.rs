@@ -194,11 +194,19 @@ fn table_interpolation_reproduces_nodes_and_stays_bounded() {
         assert!(s.in_range);
         assert!((s.row.r_left - r.r_left).abs() < 1e-15 && (s.row.delta_right - r.delta_right).abs() < 1e-15);
     }
-    // Between nodes the value lies between the neighbours.
-    let (a, b) = (&t.rows[10], &t.rows[11]);
-    let s = t.eval(0.5 * (a.y + b.y));
-    assert!((s.row.roll - 0.5 * (a.roll + b.roll)).abs() < 1e-15);
-    assert!((s.roll_slope - (b.roll - a.roll) / t.step).abs() < 1e-9);
+    // Between nodes the value lies between the neighbours (the Hermite
+    // slopes are limited: no overshoot) and near their mean, and the slope
+    // near the secant (tests/contact_table_hermite.rs checks the
+    // interpolation on known functions).
+    for i in 0..t.rows.len() - 1 {
+        let (a, b) = (&t.rows[i], &t.rows[i + 1]);
+        let s = t.eval(0.5 * (a.y + b.y));
+        let (lo, hi) = (a.roll.min(b.roll), a.roll.max(b.roll));
+        assert!(s.row.roll >= lo && s.row.roll <= hi, "row {i}");
+        assert!((s.row.roll - 0.5 * (a.roll + b.roll)).abs() <= 0.25 * (hi - lo) + 1e-18, "row {i}");
+        let secant = (b.roll - a.roll) / t.step;
+        assert!((s.roll_slope - secant).abs() <= 0.5 * secant.abs() + 1e-12, "row {i}: {} against {secant}", s.roll_slope);
+    }
     // Outside: clamped, flagged; NaN does not panic.
     let s = t.eval(0.02);
     assert!(!s.in_range && s.row.y == t.rows.last().unwrap().y);

@@ -4,11 +4,14 @@
 //! A [`ContactTable`] holds, on a uniform grid of y, the rolling radii, contact
 //! angles, roll, vertical displacement, curvatures, contact positions and the
 //! Hertz shape of both wheels (§2.3 Figs 2.4–2.5). [`ContactTable::eval`] is
-//! a constant-time, allocation-free linear interpolation for the nonlinear
-//! model's right-hand side; it also returns the slopes dφ/dy and dz/dy
-//! (eqs 2.3.14–15). Linear interpolation smears a contact jump over one grid
-//! step; [`ContactTable::jumps`] gives each jump's exact position (by
-//! bisection on y to 1 nm) and the contact positions on either side.
+//! a constant-time, allocation-free cubic Hermite interpolation for the
+//! nonlinear model's right-hand side, continuously differentiable in y so
+//! that the integrator's error estimate sees no kink at every row; it also
+//! returns the slopes dφ/dy and dz/dy (eqs 2.3.14–15). The slopes at the rows
+//! are limited (Fritsch–Butland): no overshoot, so a contact jump is smeared
+//! monotonically over one grid step; [`ContactTable::jumps`] gives each
+//! jump's exact position (by bisection on y to 1 nm) and the contact
+//! positions on either side.
 //!
 //! For two-point contact the table also keeps, per row and wheel, both
 //! candidate contact points as a [`PointPair`]: the tread point and the
@@ -198,6 +201,18 @@ pub struct ContactTable {
     /// Both candidate points of the left and right wheel, per row.
     #[serde(skip)]
     pub points: Vec<[PointPair; 2]>,
+    /// Slopes of `rows` and `points` at each row for the cubic Hermite
+    /// interpolation, derived from the rows ([`ContactTable::refresh_slopes`]).
+    #[serde(skip)]
+    slopes: Slopes,
+}
+
+/// The Hermite slopes of a table, per row, each field's change per grid
+/// step (so that no division by the step is needed when evaluating).
+#[derive(Debug, Clone, Default)]
+struct Slopes {
+    rows: Vec<TableRow>,
+    points: Vec<[PointPair; 2]>,
 }
 
 /// A contact-function state interpolated at one y (no allocation).
@@ -242,7 +257,28 @@ impl ContactTable {
             }
         }
         jumps.sort_by(|a, b| a.y.total_cmp(&b.y));
-        Ok(Self { y0: -ymax, step, rows, jumps, axle_height: -z0, points })
+        Ok(Self::from_parts(-ymax, step, rows, jumps, -z0, points))
+    }
+
+    /// A table of the given rows (and point pairs: none, or one per row),
+    /// with its interpolation slopes derived.
+    pub fn from_parts(y0: f64, step: f64, rows: Vec<TableRow>, jumps: Vec<Jump>, axle_height: f64, points: Vec<[PointPair; 2]>) -> Self {
+        let mut table = Self { y0, step, rows, jumps, axle_height, points, slopes: Slopes::default() };
+        table.refresh_slopes();
+        table
+    }
+
+    /// Derives the Hermite slopes from the rows and point pairs again; call
+    /// it after changing either.
+    ///
+    /// Each slope is the Fritsch–Butland limited one (the harmonic mean of
+    /// the secants on either side, zero where they differ in sign;
+    /// one-sided at the ends): the interpolant is continuously
+    /// differentiable, passes through every row and never overshoots the
+    /// rows on either side, so a contact jump smeared over one grid step
+    /// stays monotone and a gap never dips below its rows.
+    pub fn refresh_slopes(&mut self) {
+        self.slopes = Slopes { rows: limited_slopes(&self.rows), points: limited_slopes(&self.points) };
     }
 
     /// Half range ymax of the table, m.
@@ -250,9 +286,11 @@ impl ContactTable {
         -self.y0
     }
 
-    /// Interpolates the contact functions at `y` (m) — constant time, no
-    /// allocation. Outside the table the end row is returned with
-    /// `in_range = false`.
+    /// Interpolates the contact functions at `y` (m) by cubic Hermite
+    /// interpolation between the rows with the table's limited slopes
+    /// ([`ContactTable::refresh_slopes`]) — constant time, no allocation.
+    /// The slopes returned are the interpolant's derivatives. Outside the
+    /// table the end row is returned with `in_range = false`.
     ///
     /// ```no_run
     /// # fn f(table: &railfmu::contact::table::ContactTable) {
@@ -273,13 +311,19 @@ impl ContactTable {
             0.0
         };
         let (a, b) = (&self.rows[i], &self.rows[i + 1]);
-        let row = lerp_row(a, b, w, y);
+        let (ma, mb) = slopes_at(&self.slopes.rows, n, a, b, i);
+        let basis = Hermite::at(w);
+        let mut row = basis.value(a, b, &ma, &mb);
+        if !(w == 0.0 || w == 1.0) {
+            row.y = y;
+        }
         let h = self.step;
+        let slope = |f: fn(&TableRow) -> f64| basis.slope(f(a), f(b), f(&ma), f(&mb)) / h;
         ContactState {
             row,
-            roll_slope: (b.roll - a.roll) / h,
-            z_slope: (b.z - a.z) / h,
-            delta_r_slope: ((b.r_left - b.r_right) - (a.r_left - a.r_right)) / h,
+            roll_slope: slope(|r| r.roll),
+            z_slope: slope(|r| r.z),
+            delta_r_slope: slope(|r| r.r_left - r.r_right),
             in_range,
         }
     }
@@ -298,21 +342,9 @@ impl ContactTable {
             return [one(Side::Left), one(Side::Right)];
         }
         let Cell { xc, i, .. } = self.cell(y, n);
-        let w = xc - i as f64;
         let (a, b) = (&self.points[i], &self.points[i + 1]);
-        let lp = |p: &ContactPoint, q: &ContactPoint| ContactPoint {
-            gap: lerp(p.gap, q.gap, w),
-            r: lerp(p.r, q.r, w),
-            delta: lerp(p.delta, q.delta, w),
-            axle_y: lerp(p.axle_y, q.axle_y, w),
-            wheel_y: lerp(p.wheel_y, q.wheel_y, w),
-            delta_wheel: lerp(p.delta_wheel, q.delta_wheel, w),
-            curvature_wheel: lerp(p.curvature_wheel, q.curvature_wheel, w),
-            curvature_rail: lerp(p.curvature_rail, q.curvature_rail, w),
-            hertz: lerp_hertz(&p.hertz, &q.hertz, w),
-        };
-        let pair = |p: &PointPair, q: &PointPair| PointPair { tread: lp(&p.tread, &q.tread), flange: lp(&p.flange, &q.flange) };
-        [pair(&a[0], &b[0]), pair(&a[1], &b[1])]
+        let (ma, mb) = slopes_at(&self.slopes.points, n, a, b, i);
+        Hermite::at(xc - i as f64).value(a, b, &ma, &mb)
     }
 
     /// Where `y` lies on the table's grid of `n` ≥ 2 rows (the contact
@@ -527,53 +559,6 @@ impl TableRow {
     }
 }
 
-#[inline]
-fn lerp(a: f64, b: f64, w: f64) -> f64 {
-    a + (b - a) * w
-}
-
-#[inline]
-fn lerp_hertz(a: &HertzShape, b: &HertzShape, w: f64) -> HertzShape {
-    HertzShape {
-        m_x: lerp(a.m_x, b.m_x, w),
-        m_y: lerp(a.m_y, b.m_y, w),
-        curvature_sum: lerp(a.curvature_sum, b.curvature_sum, w),
-        approach_factor: lerp(a.approach_factor, b.approach_factor, w),
-    }
-}
-
-#[inline]
-fn lerp_row(a: &TableRow, b: &TableRow, w: f64, y: f64) -> TableRow {
-    macro_rules! l {
-        ($f:ident) => {
-            lerp(a.$f, b.$f, w)
-        };
-    }
-    TableRow {
-        y: if w == 0.0 || w == 1.0 { l!(y) } else { y },
-        r_left: l!(r_left),
-        r_right: l!(r_right),
-        delta_left: l!(delta_left),
-        delta_right: l!(delta_right),
-        delta_wheel_left: l!(delta_wheel_left),
-        delta_wheel_right: l!(delta_wheel_right),
-        roll: l!(roll),
-        z: l!(z),
-        curvature_wheel_left: l!(curvature_wheel_left),
-        curvature_rail_left: l!(curvature_rail_left),
-        curvature_wheel_right: l!(curvature_wheel_right),
-        curvature_rail_right: l!(curvature_rail_right),
-        wheel_y_left: l!(wheel_y_left),
-        rail_y_left: l!(rail_y_left),
-        wheel_y_right: l!(wheel_y_right),
-        rail_y_right: l!(rail_y_right),
-        axle_y_left: l!(axle_y_left),
-        axle_y_right: l!(axle_y_right),
-        hertz_left: lerp_hertz(&a.hertz_left, &b.hertz_left, w),
-        hertz_right: lerp_hertz(&a.hertz_right, &b.hertz_right, w),
-    }
-}
-
 /// Bisects on y between two solved displacements whose contact positions on
 /// one wheel differ by more than [`JUMP_MIN`]; `None` if the change is
 /// continuous (it shrinks with the interval).
@@ -610,4 +595,110 @@ fn locate_jump(
         delta_below: a.contact_angle,
         delta_above: b.contact_angle,
     }))
+}
+
+/// Field-by-field arithmetic on the table's records (rows, points, Hertz
+/// shapes), so that one interpolation formula serves every field.
+trait Record: Copy {
+    /// The record whose every field is `f` of the four records' fields.
+    fn zip4(a: &Self, b: &Self, c: &Self, d: &Self, f: &impl Fn(f64, f64, f64, f64) -> f64) -> Self;
+}
+
+macro_rules! record {
+    ($t:ty { $($f:ident),* } { $($g:ident),* }) => {
+        impl Record for $t {
+            #[inline(always)]
+            fn zip4(a: &Self, b: &Self, c: &Self, d: &Self, f: &impl Fn(f64, f64, f64, f64) -> f64) -> Self {
+                Self { $($f: f(a.$f, b.$f, c.$f, d.$f),)* $($g: Record::zip4(&a.$g, &b.$g, &c.$g, &d.$g, f),)* }
+            }
+        }
+    };
+}
+
+record!(HertzShape { m_x, m_y, curvature_sum, approach_factor } {});
+record!(ContactPoint { gap, r, delta, axle_y, wheel_y, delta_wheel, curvature_wheel, curvature_rail } { hertz });
+record!(PointPair {} { tread, flange });
+record!(TableRow {
+    y, r_left, r_right, delta_left, delta_right, delta_wheel_left, delta_wheel_right, roll, z,
+    curvature_wheel_left, curvature_rail_left, curvature_wheel_right, curvature_rail_right,
+    wheel_y_left, rail_y_left, wheel_y_right, rail_y_right, axle_y_left, axle_y_right
+} { hertz_left, hertz_right });
+
+impl Record for [PointPair; 2] {
+    #[inline(always)]
+    fn zip4(a: &Self, b: &Self, c: &Self, d: &Self, f: &impl Fn(f64, f64, f64, f64) -> f64) -> Self {
+        [Record::zip4(&a[0], &b[0], &c[0], &d[0], f), Record::zip4(&a[1], &b[1], &c[1], &d[1], f)]
+    }
+}
+
+/// The slopes of rows `i` and `i + 1` (`a` and `b`); the secant for both
+/// where the slopes do not match the rows (a table whose rows were changed
+/// without [`ContactTable::refresh_slopes`]): linear interpolation then.
+#[inline(always)]
+fn slopes_at<T: Record>(slopes: &[T], n: usize, a: &T, b: &T, i: usize) -> (T, T) {
+    match (slopes.get(i), slopes.get(i + 1)) {
+        (Some(ma), Some(mb)) if slopes.len() == n => (*ma, *mb),
+        _ => {
+            let secant = Record::zip4(a, b, a, a, &|a, b, _, _| b - a);
+            (secant, secant)
+        }
+    }
+}
+
+/// Fritsch–Butland slopes of `v` on a uniform grid, per grid step: the
+/// harmonic mean of the neighbouring secants where they agree in sign, zero
+/// where they do not, the one-sided secant at either end.
+fn limited_slopes<T: Record>(v: &[T]) -> Vec<T> {
+    let n = v.len();
+    if n < 2 {
+        return v.iter().map(|r| Record::zip4(r, r, r, r, &|_, _, _, _| 0.0)).collect();
+    }
+    let harmonic = |prev: f64, cur: f64, next: f64, _: f64| {
+        let (s1, s2) = (cur - prev, next - cur);
+        let m = if s1 * s2 > 0.0 { 2.0 * s1 * s2 / (s1 + s2) } else { 0.0 };
+        // Non-finite rows (none are written) would poison their neighbours.
+        if m.is_finite() { m } else { 0.0 }
+    };
+    let secant = |a: f64, b: f64, _: f64, _: f64| if (b - a).is_finite() { b - a } else { 0.0 };
+    (0..n)
+        .map(|i| match i {
+            0 => Record::zip4(&v[0], &v[1], &v[0], &v[0], &secant),
+            _ if i == n - 1 => Record::zip4(&v[n - 2], &v[n - 1], &v[0], &v[0], &secant),
+            _ => Record::zip4(&v[i - 1], &v[i], &v[i + 1], &v[i], &harmonic),
+        })
+        .collect()
+}
+
+/// The cubic Hermite basis at the fraction `t` of a grid step.
+#[derive(Clone, Copy)]
+struct Hermite {
+    t: f64,
+    h10: f64,
+    h01: f64,
+    h11: f64,
+}
+
+impl Hermite {
+    #[inline(always)]
+    fn at(t: f64) -> Self {
+        let (t2, u) = (t * t, 1.0 - t);
+        Self { t, h10: t * u * u, h01: t2 * (3.0 - 2.0 * t), h11: t2 * (t - 1.0) }
+    }
+
+    /// The interpolant between rows `a` and `b` with slopes (per step) `ma`, `mb`.
+    #[inline(always)]
+    fn value<T: Record>(&self, a: &T, b: &T, ma: &T, mb: &T) -> T {
+        // h00 + h01 = 1: written from a so that equal rows with zero slopes
+        // give the row exactly (a constant field stays bit for bit).
+        let Self { h10, h01, h11, .. } = *self;
+        Record::zip4(a, b, ma, mb, &|a, b, ma, mb| a + h01 * (b - a) + h10 * ma + h11 * mb)
+    }
+
+    /// The interpolant's derivative per grid step.
+    #[inline(always)]
+    fn slope(&self, a: f64, b: f64, ma: f64, mb: f64) -> f64 {
+        let t = self.t;
+        let d = 6.0 * t * (1.0 - t);
+        d * (b - a) + (1.0 - t) * (1.0 - 3.0 * t) * ma + t * (3.0 * t - 2.0) * mb
+    }
 }

@@ -1599,12 +1599,13 @@ fn table_of(header: Header, layout: &Layout, mut rows: Vec<(usize, Values)>) -> 
     let table_rows: Vec<TableRow> = rows.par_iter().map(|(_, v)| row_of(v)).collect();
     let points =
         if layout.has_points() { rows.par_iter().zip(&table_rows).map(|((_, v), r)| pairs_of(v, r)).collect() } else { Vec::new() };
-    let mut table = ContactTable { y0, step, rows: table_rows, jumps, axle_height: f64::NAN, points };
+    let mut table = ContactTable::from_parts(y0, step, table_rows, jumps, f64::NAN, points);
     let r0 = central_radius(&table);
     if !layout.present[Z] {
         for row in &mut table.rows {
             row.z = -(0.5 * (row.r_left + row.r_right) - r0);
         }
+        table.refresh_slopes();
     }
     table.axle_height = meta.axle_height.unwrap_or(r0);
     if let (Some(stated), Some(line)) = (&meta.fingerprint, header.fingerprint_line) {

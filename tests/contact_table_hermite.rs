@@ -1,0 +1,157 @@
+//! The contact table's cubic Hermite interpolation, on tables of known
+//! functions (an independent check: the functions are evaluated exactly
+//! between the rows).
+
+use railfmu::contact::hertz::HertzShape;
+use railfmu::contact::table::{ContactPoint, ContactTable, PointPair, TableRow};
+
+const STEP: f64 = 1e-4;
+const HALF: usize = 50;
+
+/// A row whose every field is `f(y)` shifted per field, so that a wrong
+/// field mapping in the interpolation shows up.
+fn row(y: f64, f: &dyn Fn(f64) -> f64) -> TableRow {
+    let v = |k: f64| f(y) + k;
+    let shape = |k: f64| HertzShape { m_x: v(k), m_y: v(k + 0.1), curvature_sum: v(k + 0.2), approach_factor: v(k + 0.3) };
+    TableRow {
+        y,
+        r_left: v(1.0),
+        r_right: v(2.0),
+        delta_left: v(3.0),
+        delta_right: v(4.0),
+        delta_wheel_left: v(5.0),
+        delta_wheel_right: v(6.0),
+        roll: v(7.0),
+        z: v(8.0),
+        curvature_wheel_left: v(9.0),
+        curvature_rail_left: v(10.0),
+        curvature_wheel_right: v(11.0),
+        curvature_rail_right: v(12.0),
+        wheel_y_left: v(13.0),
+        rail_y_left: v(14.0),
+        wheel_y_right: v(15.0),
+        rail_y_right: v(16.0),
+        axle_y_left: v(17.0),
+        axle_y_right: v(18.0),
+        hertz_left: shape(19.0),
+        hertz_right: shape(20.0),
+    }
+}
+
+fn point(g: f64) -> ContactPoint {
+    ContactPoint {
+        gap: g,
+        r: 0.46 + g,
+        delta: 0.03 + g,
+        axle_y: 0.75,
+        wheel_y: g,
+        delta_wheel: 0.03,
+        curvature_wheel: 1.0,
+        curvature_rail: 3.0,
+        hertz: HertzShape { m_x: 1.0, m_y: 1.0, curvature_sum: 2.0, approach_factor: 0.75 },
+    }
+}
+
+fn table(f: &dyn Fn(f64) -> f64, gap: &dyn Fn(f64) -> f64) -> ContactTable {
+    let ys: Vec<f64> = (0..=2 * HALF).map(|i| (i as f64 - HALF as f64) * STEP).collect();
+    let rows = ys.iter().map(|&y| row(y, f)).collect();
+    let points = ys.iter().map(|&y| [PointPair { tread: point(0.0), flange: point(gap(y)) }; 2]).collect();
+    ContactTable::from_parts(ys[0], STEP, rows, Vec::new(), 0.46, points)
+}
+
+fn zero(_: f64) -> f64 {
+    0.0
+}
+
+#[test]
+fn rows_are_reproduced_and_linear_data_stays_linear() {
+    let t = table(&|y| 3.0 * y - 0.2, &zero);
+    for r in &t.rows {
+        let s = t.eval(r.y);
+        assert_eq!(s.row.r_left, r.r_left);
+        assert_eq!(s.row.hertz_right.approach_factor, r.hertz_right.approach_factor);
+    }
+    for i in 0..t.rows.len() - 1 {
+        for frac in [0.1, 0.5, 0.77] {
+            let y = t.rows[i].y + frac * STEP;
+            let s = t.eval(y);
+            // Every field: 3y − 0.2 + its shift (1 + 0.1·…), exactly up to rounding.
+            assert!((s.row.r_left - (3.0 * y - 0.2 + 1.0)).abs() < 1e-14, "{y}");
+            assert!((s.row.hertz_left.m_y - (3.0 * y - 0.2 + 19.1)).abs() < 1e-13, "{y}");
+            assert!((s.row.axle_y_right - (3.0 * y - 0.2 + 18.0)).abs() < 1e-13, "{y}");
+            assert!((s.roll_slope - 3.0).abs() < 1e-9 && (s.delta_r_slope).abs() < 1e-9);
+        }
+    }
+}
+
+#[test]
+fn smooth_monotone_data_is_interpolated_better_than_linearly() {
+    // f(y) = 1e-3·exp(400 y) + 0.01 y: monotone and convex, as most contact
+    // functions are between jumps. Linear interpolation's midpoint error is
+    // h²/8·f″ (exactly, to first order); the Hermite interpolant with
+    // harmonic-mean slopes is second-order accurate in the slopes, so its
+    // error must be far smaller. (At the extrema of oscillating data the
+    // limiter flattens the slopes and the error is about linear's: the
+    // table's fields are monotone between jumps.)
+    let f = |y: f64| 1e-3 * (400.0 * y).exp() + 0.01 * y;
+    let t = table(&f, &zero);
+    let (mut worst, mut worst_linear) = (0.0_f64, 0.0_f64);
+    for i in 1..t.rows.len() - 2 {
+        let (a, b) = (&t.rows[i], &t.rows[i + 1]);
+        let y = 0.5 * (a.y + b.y);
+        let exact = f(y) + 7.0;
+        worst = worst.max((t.eval(y).row.roll - exact).abs() / (1e-3 * 400.0 * 400.0 * (400.0 * y).exp()));
+        worst_linear = worst_linear.max((0.5 * (a.roll + b.roll) - exact).abs() / (1e-3 * 400.0 * 400.0 * (400.0 * y).exp()));
+    }
+    // Both relative to f″(y): linear gives h²/8 = 1.25e-9.
+    assert!((worst_linear - STEP * STEP / 8.0).abs() < 0.02 * STEP * STEP / 8.0, "linear {worst_linear:e}");
+    assert!(worst < 0.1 * worst_linear, "Hermite {worst:e} against linear {worst_linear:e} (relative to f″)");
+}
+
+#[test]
+fn the_interpolant_is_continuously_differentiable_at_the_rows() {
+    let f = |y: f64| 1e-3 * (2000.0 * y).sin() + 5.0 * y * y;
+    let t = table(&f, &zero);
+    for i in 2..t.rows.len() - 2 {
+        let y = t.rows[i].y;
+        let (left, right) = (t.eval(y - 1e-10 * STEP), t.eval(y + 1e-10 * STEP));
+        let scale = left.roll_slope.abs().max(1e-3);
+        assert!(
+            (left.roll_slope - right.roll_slope).abs() < 1e-6 * scale,
+            "slope jumps at row {i}: {} vs {}",
+            left.roll_slope,
+            right.roll_slope
+        );
+        // The returned slope is the derivative of the interpolated value.
+        let eps = 1e-3 * STEP;
+        let fd = (t.eval(y + 0.3 * STEP + eps).row.roll - t.eval(y + 0.3 * STEP - eps).row.roll) / (2.0 * eps);
+        let s = t.eval(y + 0.3 * STEP).roll_slope;
+        assert!((fd - s).abs() < 1e-5 * s.abs().max(1.0), "row {i}: finite difference {fd} against {s}");
+    }
+}
+
+#[test]
+fn a_jump_is_smeared_without_overshoot() {
+    // A jump of the contact between rows (as at a two-point contact) and a
+    // gap that closes to zero: nothing may leave the range of the rows on
+    // either side, and the gap never dips below zero.
+    let step = |y: f64| if y < 0.35 * STEP { 0.0 } else { 4e-3 };
+    let gap = |y: f64| (y - 10.0 * STEP).max(0.0) * 2.0 + if y < -20.0 * STEP { 1e-2 } else { 0.0 };
+    let t = table(&step, &gap);
+    for k in 0..=20_000 {
+        let y = -(HALF as f64) * STEP + k as f64 * (2.0 * HALF as f64 * STEP) / 20_000.0;
+        let s = t.eval(y);
+        assert!(s.row.r_left >= 1.0 - 1e-15 && s.row.r_left <= 1.004 + 1e-15, "y = {y}: {}", s.row.r_left);
+        let p = t.eval_points(y);
+        assert!(p[0].flange.gap >= 0.0 && p[1].flange.gap <= 1e-2 + 1e-12, "y = {y}: gap {}", p[0].flange.gap);
+        assert_eq!(p[0].tread.gap, 0.0);
+    }
+    // Monotone through the jump.
+    let mut last = f64::NEG_INFINITY;
+    for k in 0..=1000 {
+        let y = -STEP + k as f64 * 2.0 * STEP / 1000.0;
+        let r = t.eval(y).row.r_left;
+        assert!(r >= last - 1e-15, "not monotone at {y}"); // rounding where two rows are equal
+        last = r;
+    }
+}
