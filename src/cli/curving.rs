@@ -196,7 +196,9 @@ fn run_nonlinear(args: &Args, desc: &Description, speed: f64, radii: &Radii) -> 
         return Err(format!("--mu {mu}: must be a friction coefficient >= 0").into());
     }
     let asm = desc.assemble()?;
-    let model = NonlinearModel::new(&asm, contact, &args.vehicle.base_dir())?;
+    let base = args.vehicle.base_dir();
+    let model =
+        super::table_cache::build(desc, &base, |d| NonlinearModel::new(&asm, d.contact.as_ref().unwrap_or(contact), &base), |m| Some(m))?;
     let opts = Options { solver: desc.solver, ..Options::default() };
     let curve = |r: f64| Curve { curvature: 1.0 / r, cant: args.cant, speed, mu };
     let solved = match radii {

@@ -113,7 +113,9 @@ pub fn run(args: &Args) -> CliResult {
     let desc = args.vehicle.load()?;
     let contact = nonlinear_contact(&desc)?;
     let asm = desc.assemble()?;
-    let model = NonlinearModel::new(&asm, &contact, &args.vehicle.base_dir())?;
+    let base = args.vehicle.base_dir();
+    let model =
+        super::table_cache::build(&desc, &base, |d| NonlinearModel::new(&asm, d.contact.as_ref().unwrap_or(&contact), &base), |m| Some(m))?;
     let clearance = model.flangeway_clearance(0);
     let opts = options(args, contact.mu, clearance)?;
     let refs = linear_references(&asm, &model, &opts);

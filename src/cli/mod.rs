@@ -15,6 +15,7 @@ pub mod progress;
 pub mod root_locus;
 pub mod simulate;
 pub mod stability_map;
+pub mod table_cache;
 pub mod vehicles;
 
 /// What every command returns: a message for the user on failure.

@@ -166,7 +166,8 @@ pub fn run(args: &Args) -> CliResult {
         }
         (None, None) => None,
     };
-    let mut sim = Simulation::new_in(desc, &args.vehicle.base_dir())?;
+    let base = args.vehicle.base_dir();
+    let mut sim = super::table_cache::build(&desc, &base, |d| Simulation::new_in(d.clone(), &base), |s| s.nonlinear_model())?;
     let set = |sim: &mut Simulation, name: &str, v: f64| -> CliResult {
         let vr = sim.vr(name).ok_or_else(|| format!("--start {name}: no such variable"))?;
         sim.set_real(vr, v)?;

@@ -407,6 +407,11 @@ impl Simulation {
         &self.asm
     }
 
+    /// The nonlinear model, when the vehicle runs one.
+    pub fn nonlinear_model(&self) -> Option<&NonlinearModel> {
+        self.nonlinear.as_deref()
+    }
+
     /// The linear model in use.
     pub fn model(&self) -> &LinearModel {
         &self.model

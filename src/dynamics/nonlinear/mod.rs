@@ -134,4 +134,6 @@
 pub mod linearise;
 mod model;
 
-pub use model::{Inputs, MAX_YAW, MIN_SPEED, NonlinearError, NonlinearModel, Validity, WheelOutput, WheelsetInput, WheelsetOutput};
+pub use model::{
+    Inputs, MAX_YAW, MIN_SPEED, NonlinearError, NonlinearModel, Validity, WheelOutput, WheelsetInput, WheelsetOutput, profile_table_keys,
+};

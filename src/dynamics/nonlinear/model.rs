@@ -1123,6 +1123,52 @@ fn profile_tables(
     Ok(out)
 }
 
+/// For a model whose `[contact]` names wheel and rail profiles: per
+/// wheelset, a key of what its contact table is built from
+/// ([`crate::contact::table_file::source_fingerprint`] of both profile
+/// files' bytes, the placement for the wheelset's r0 and the table's grid),
+/// so that a table built once can be found again (the command line's table
+/// cache). `None` for a model that builds no table from profiles. The key
+/// does not hold the program's own identity: a cache adds it.
+pub fn profile_table_keys(asm: &Assembly, contact: &ContactSpec, base_dir: &Path) -> Result<Option<Vec<String>>, NonlinearError> {
+    let (Some(w), Some(r)) = (&contact.wheel, &contact.rail) else {
+        return Ok(None);
+    };
+    if contact.model != crate::vehicle::ModelKind::Nonlinear {
+        return Ok(None);
+    }
+    let (wheel_path, rail_path) = (base_dir.join(w), base_dir.join(r));
+    // The profiles' bytes, as bounded as the profile reader reads them.
+    let bytes = |path: &Path, field: &'static str| -> Result<Vec<u8>, NonlinearError> {
+        use std::io::Read;
+        let limit = crate::limits::MAX_PROFILE_FILE_BYTES;
+        let fail =
+            |reason: String| NonlinearError::Field { field: format!("contact.{field}"), reason: format!("{}: {reason}", path.display()) };
+        let mut out = Vec::new();
+        std::fs::File::open(path).and_then(|f| f.take(limit + 1).read_to_end(&mut out)).map_err(|e| fail(e.to_string()))?;
+        if out.len() as u64 > limit {
+            return Err(fail(format!("larger than {limit} bytes (limits::MAX_PROFILE_FILE_BYTES)")));
+        }
+        Ok(out)
+    };
+    let (wheel_bytes, rail_bytes) = (bytes(&wheel_path, "wheel")?, bytes(&rail_path, "rail")?);
+    let rail = read_profile(&rail_path, Some(ProfileKind::Rail)).map_err(|source| NonlinearError::Profile {
+        field: "rail",
+        path: rail_path.to_path_buf(),
+        source,
+    })?;
+    let rotation = contact.rail_rotation(&rail);
+    let options = contact.table_options();
+    Ok(Some(
+        asm.wheelsets
+            .iter()
+            .map(|w| {
+                crate::contact::table_file::source_fingerprint(&wheel_bytes, &rail_bytes, &contact.contact_setup(w.r0, rotation), &options)
+            })
+            .collect(),
+    ))
+}
+
 /// Largest difference between a table's central rolling radius and its
 /// wheelset's r0 that is accepted, m.
 pub const TABLE_RADIUS_TOLERANCE: f64 = 1e-4;
