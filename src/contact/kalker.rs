@@ -158,7 +158,7 @@ impl KalkerAtPoisson {
         }
         let x = abscissa(a, b);
         let t = &self.rows;
-        let i = segment(t, |r| r.0 <= x);
+        let i = uniform_segment(t, x);
         let (r0, r1) = (&t[i], &t[i + 1]);
         let w = ((x - r0.0) / (r1.0 - r0.0)).clamp(0.0, 1.0);
         let at = |k: usize| r0.1[k] + (r1.1[k] - r0.1[k]) * w;
@@ -169,6 +169,24 @@ impl KalkerAtPoisson {
     pub fn patch(&self, a: f64, b: f64, shear_modulus: f64) -> Result<ContactPatch, KalkerError> {
         Ok(ContactPatch { a, b, shear_modulus, poisson: self.poisson, coefficients: self.coefficients(a, b)? })
     }
+}
+
+/// The segment of the table rows `t` holding `x` (clamped to the table),
+/// as [`segment`] finds it, but from the rows' uniform spacing of 0.1: a
+/// guess by division, moved to the right row by at most a step either way
+/// (rounding), instead of a binary search on every call.
+#[inline]
+fn uniform_segment(t: &[(f64, [f64; 4]); 19], x: f64) -> usize {
+    let last = t.len() - 2;
+    let guess = ((x - t[0].0) * 10.0).floor();
+    let mut i = if guess >= 0.0 { (guess as usize).min(last) } else { 0 };
+    while i < last && t[i + 1].0 <= x {
+        i += 1;
+    }
+    while i > 0 && t[i].0 > x {
+        i -= 1;
+    }
+    i
 }
 
 /// Quadratic Lagrange interpolation of 1/C through ν = 0, 0.25, 0.5.
@@ -230,5 +248,26 @@ impl ContactPatch {
     /// f33 = G·(ab)²·C33, N·m².
     pub fn f33(&self) -> f64 {
         self.shear_modulus * (self.a * self.b).powi(2) * self.coefficients.c33
+    }
+}
+
+#[cfg(test)]
+mod segment_tests {
+    use super::*;
+
+    /// The direct index finds the rows the binary search finds, at the
+    /// nodes, just beside them and between, and beyond both ends.
+    #[test]
+    fn uniform_segment_equals_the_binary_search() {
+        let k = KalkerAtPoisson::new(0.28).unwrap();
+        let t = &k.rows;
+        let mut xs: Vec<f64> = (0..=2000).map(|i| 0.05 + i as f64 * 1.9 / 2000.0).collect();
+        for r in t.iter() {
+            xs.extend([r.0, r.0.next_up(), r.0.next_down()]);
+        }
+        xs.extend([-1.0, 0.0, 1.9, 2.5, f64::MIN_POSITIVE]);
+        for x in xs {
+            assert_eq!(uniform_segment(t, x), segment(t, |r| r.0 <= x), "x = {x}");
+        }
     }
 }

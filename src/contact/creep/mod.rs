@@ -61,10 +61,20 @@ pub struct CreepForces {
     pub utilisation: f64,
 }
 
+/// `√(x² + y²)`: the plain formula where the sum of squares can neither
+/// overflow nor underflow (every force and creepage of a running vehicle),
+/// `hypot` (slower, exact for any input) otherwise and for non-finite
+/// values. The two agree to within an ulp or so.
+#[inline]
+pub(crate) fn norm(x: f64, y: f64) -> f64 {
+    let s = x * x + y * y;
+    if s > 1e-290 && s < 1e290 { s.sqrt() } else { x.hypot(y) }
+}
+
 impl CreepForces {
     /// Builds the result and its utilisation.
     pub(crate) fn new(fx: f64, fy: f64, mz: f64, mu_n: f64) -> Self {
-        let f = fx.hypot(fy);
+        let f = norm(fx, fy);
         Self { fx, fy, mz, utilisation: if mu_n > 0.0 { f / mu_n } else { 0.0 } }
     }
 }
@@ -166,11 +176,39 @@ fn clamped(i: &CreepInput) -> CreepInput {
 /// Scales forces whose resultant exceeds μN back onto the friction limit.
 #[inline]
 pub(crate) fn limit(fx: f64, fy: f64, mz: f64, mu_n: f64) -> CreepForces {
-    let f = fx.hypot(fy);
+    let f = norm(fx, fy);
     if f > mu_n && f > 0.0 {
         let s = mu_n / f;
         CreepForces::new(fx * s, fy * s, mz * s, mu_n)
     } else {
         CreepForces::new(fx, fy, mz, mu_n)
+    }
+}
+
+#[cfg(test)]
+mod norm_tests {
+    use super::norm;
+
+    /// Within two units in the last place of `hypot` over twenty decades,
+    /// and equal to it where the squares would overflow or underflow.
+    #[test]
+    fn norm_agrees_with_hypot() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..100_000 {
+            let x = (next() - 0.5) * 10f64.powf(next() * 20.0 - 10.0);
+            let y = (next() - 0.5) * 10f64.powf(next() * 20.0 - 10.0);
+            let (a, b) = (norm(x, y), x.hypot(y));
+            assert!((a - b).abs() <= 2.0 * f64::EPSILON * b, "{x} {y}: {a} vs {b}");
+        }
+        for (x, y) in [(1e200, 1e200), (1e-200, 3e-200), (f64::MAX, 1.0), (0.0, 0.0), (f64::INFINITY, 1.0), (f64::NAN, 1.0)] {
+            let (a, b) = (norm(x, y), x.hypot(y));
+            assert!(a == b || (a.is_nan() && b.is_nan()), "{x} {y}: {a} vs {b}");
+        }
     }
 }

@@ -64,7 +64,7 @@ pub fn polach(patch: &ContactPatch, input: &CreepInput, params: &PolachParams) -
     let k_s = params.k_s.clamp(1e-6, k_a);
     // Lateral creepage including spin where that increases it.
     let xi_yc = if (xi_y + spin * a).abs() > xi_y.abs() { xi_y + spin * a } else { xi_y };
-    let s_c = xi_x.hypot(xi_yc);
+    let s_c = super::norm(xi_x, xi_yc);
     if !(s_c > 0.0) {
         return CreepForces::new(0.0, 0.0, 0.0, input.mu * n);
     }
@@ -91,7 +91,7 @@ pub fn polach(patch: &ContactPatch, input: &CreepInput, params: &PolachParams) -
         fy += -9.0 / 16.0 * a * mu_n * k_m * shape * spin / s_c;
     }
     let lin = linear(patch, input);
-    let f_lin = lin.fx.hypot(lin.fy);
-    let ratio = if f_lin > 0.0 { fx.hypot(fy) / f_lin } else { 1.0 };
+    let f_lin = super::norm(lin.fx, lin.fy);
+    let ratio = if f_lin > 0.0 { super::norm(fx, fy) / f_lin } else { 1.0 };
     limit(fx, fy, lin.mz * ratio, mu_n)
 }

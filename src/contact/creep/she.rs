@@ -11,7 +11,7 @@ use crate::contact::kalker::ContactPatch;
 pub fn shen_hedrick_elkins(patch: &ContactPatch, input: &CreepInput) -> CreepForces {
     let lin = linear(patch, input);
     let mu_n = input.mu * input.normal_force;
-    let f_lin = lin.fx.hypot(lin.fy);
+    let f_lin = super::norm(lin.fx, lin.fy);
     if !(f_lin > 0.0) || !(mu_n > 0.0) {
         return CreepForces::new(0.0, 0.0, if mu_n > 0.0 { lin.mz } else { 0.0 }, mu_n);
     }
