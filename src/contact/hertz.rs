@@ -96,32 +96,71 @@ impl HertzShape {
 }
 
 /// Solves `((1/β²)E − K)/(K − E) = ratio` (ratio ≥ 1) for β = minor/major.
+///
+/// The left side f(β) decreases from ∞ (β → 0) to 1 (β = 1), and ln f is
+/// nearly linear in ln β, so the root of g(u) = ln f(eᵘ) − ln ratio is found
+/// by the Illinois variant of regula falsi on u = ln β in [ln 1e-8, 0],
+/// started from the classical estimate β ≈ ratio^(−2/3): about six
+/// evaluations of the elliptic integrals to full precision, where bisection
+/// took fifty (the table reader computes a shape per row and point, so this
+/// is most of an FMU's instantiation).
 fn minor_over_major(ratio: f64) -> f64 {
     if !(ratio > 1.0 + 1e-13) {
         return 1.0;
     }
-    let f = |beta: f64| {
+    let target = ratio.ln();
+    let g = |u: f64| {
+        let beta = u.exp();
         let m = 1.0 - beta * beta;
         let (k, e) = elliptic::complete(m);
-        (e / (beta * beta) - k) / elliptic::k_minus_e(m)
+        ((e / (beta * beta) - k) / elliptic::k_minus_e(m)).ln() - target
     };
-    // f decreases from ∞ (β → 0) to 1 (β → 1); bisect in log β.
-    let (mut lo, mut hi) = (1e-8_f64.ln(), 0.0_f64);
-    if f(lo.exp()) < ratio {
-        return lo.exp();
+    // g > 0 at the small end unless the ratio is beyond it; g(0) = −ln ratio
+    // (f(1) = 1 in the limit; not evaluated: K − E vanishes there).
+    let (mut a, mut b) = (1e-8_f64.ln(), 0.0_f64);
+    let mut ga = g(a);
+    if !(ga > 0.0) {
+        return a.exp();
     }
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if f(mid.exp()) > ratio {
-            lo = mid;
+    let mut gb = -target;
+    let guess = (-2.0 / 3.0 * target).clamp(a, b);
+    if guess > a && guess < b {
+        let g0 = g(guess);
+        if g0 > 0.0 {
+            (a, ga) = (guess, g0);
         } else {
-            hi = mid;
+            (b, gb) = (guess, g0);
         }
-        if hi - lo < 1e-15 {
+    }
+    let mut side = 0;
+    let mut u = 0.5 * (a + b);
+    for _ in 0..100 {
+        if b - a <= 1e-15 {
             break;
         }
+        u = (a * gb - b * ga) / (gb - ga);
+        if !(u > a && u < b) {
+            u = 0.5 * (a + b);
+        }
+        let gu = g(u);
+        if !gu.is_finite() || gu.abs() <= 1e-16 {
+            break;
+        }
+        if gu > 0.0 {
+            (a, ga) = (u, gu);
+            if side == 1 {
+                gb *= 0.5;
+            }
+            side = 1;
+        } else {
+            (b, gb) = (u, gu);
+            if side == -1 {
+                ga *= 0.5;
+            }
+            side = -1;
+        }
     }
-    (0.5 * (lo + hi)).exp()
+    u.exp()
 }
 
 /// Hertz contact of principal curvature sums `k_x`, `k_y` (1/m) under normal
@@ -152,4 +191,73 @@ pub fn hertz(k_x: f64, k_y: f64, n: f64, e: f64, nu: f64) -> Result<HertzContact
         return bad("normal force", n, "N small enough against the curvatures for a finite patch (semi-axes and pressure overflow f64)");
     }
     Ok(contact)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The previous solver, bisection in ln β to 1e-15, kept as the
+    /// reference.
+    fn by_bisection(ratio: f64) -> f64 {
+        let f = |beta: f64| {
+            let m = 1.0 - beta * beta;
+            let (k, e) = elliptic::complete(m);
+            (e / (beta * beta) - k) / elliptic::k_minus_e(m)
+        };
+        let (mut lo, mut hi) = (1e-8_f64.ln(), 0.0_f64);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if f(mid.exp()) > ratio {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+            if hi - lo < 1e-15 {
+                break;
+            }
+        }
+        (0.5 * (lo + hi)).exp()
+    }
+
+    #[test]
+    fn regula_falsi_agrees_with_bisection() {
+        let mut ratios: Vec<f64> = (0..=600).map(|i| 10f64.powf(i as f64 * 12.0 / 600.0)).collect();
+        ratios.extend([1.0 + 2e-13, 1.0 + 1e-9, 1.0001, 1.5, 2.0, 3.3, 1e11, 9.99e11]);
+        for r in ratios {
+            if !(r > 1.0 + 1e-13) {
+                continue;
+            }
+            let (new, old) = (minor_over_major(r), by_bisection(r));
+            let resid = |beta: f64| {
+                let m = 1.0 - beta * beta;
+                let (k, e) = elliptic::complete(m);
+                ((e / (beta * beta) - k) / elliptic::k_minus_e(m)) / r - 1.0
+            };
+            // Where f is flat in β (large ratios: d ln f / d ln β falls to
+            // 1e-2 and below) the rounding of f moves the root by 1e-13 …
+            // 1e-11 relative: the test is that the equation holds as well
+            // as it does at the old root; the roots themselves must agree
+            // to 1e-12 where the problem is well conditioned (ratios up to
+            // 1e4, beyond any wheel–rail contact's).
+            // (f itself is evaluated to a few 1e-15 at large ratios: K, E
+            // from the AGM and their difference.)
+            if r < 1.0 + 1e-6 {
+                // Next to the circle K − E vanishes and f is 0/0 at β = 1,
+                // which either solver may return: β within 1e-6 of 1.
+                assert!((new - 1.0).abs() < 1e-6 && (old - 1.0).abs() < 1e-6, "ratio {r}: {new} against {old}");
+                continue;
+            }
+            assert!(
+                resid(new).abs() <= resid(old).abs().max(16.0 * f64::EPSILON),
+                "ratio {r}: residual {:e} against {:e}",
+                resid(new),
+                resid(old)
+            );
+            if r <= 1e4 {
+                assert!((new / old - 1.0).abs() < 1e-12, "ratio {r}: {new} against {old}");
+            }
+        }
+        assert_eq!(minor_over_major(1.0), 1.0);
+    }
 }
