@@ -89,7 +89,7 @@ impl HertzShape {
         if !(n > 0.0 && e_star > 0.0 && n.is_finite() && e_star.is_finite()) {
             return HertzContact { a: 0.0, b: 0.0, approach: 0.0, max_pressure: 0.0 };
         }
-        let c = (3.0 * n / (4.0 * e_star * self.curvature_sum)).cbrt();
+        let c = super::numeric::cbrt(3.0 * n / (4.0 * e_star * self.curvature_sum));
         let (a, b) = (self.m_x * c, self.m_y * c);
         HertzContact { a, b, approach: self.approach_factor * n / (e_star * c), max_pressure: 1.5 * n / (std::f64::consts::PI * a * b) }
     }

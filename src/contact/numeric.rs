@@ -1,5 +1,27 @@
 //! Scalar root finding and minimisation (Brent 1973, *Algorithms for
-//! Minimization without Derivatives*, ch. 4 and 5), allocation free.
+//! Minimization without Derivatives*, ch. 4 and 5), allocation free, and a
+//! fast cube root for the Hertz loads of the right-hand side.
+
+/// The cube root of `x`, for the Hertz loads evaluated at every right-hand
+/// side: within two units in the last place of [`f64::cbrt`] (which is
+/// correctly rounded and several times slower here) for positive normal
+/// numbers between 1e-300 and 1e300, and [`f64::cbrt`] itself elsewhere.
+/// The first guess divides the exponent by three in the bit pattern (with
+/// Kahan's offset: within 3.2 %), then two Halley steps
+/// `y·(y³ + 2x)/(2y³ + x)` (each cubes the error: 3e-5, 1e-14) and one
+/// Newton step to the last digits.
+#[inline]
+pub fn cbrt(x: f64) -> f64 {
+    if !(x > 1e-300 && x < 1e300) {
+        return x.cbrt();
+    }
+    let mut y = f64::from_bits(x.to_bits() / 3 + 0x2a9f_7893_0000_0000);
+    for _ in 0..2 {
+        let y3 = y * y * y;
+        y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
+    }
+    y - (y * y * y - x) / (3.0 * y * y)
+}
 
 /// Minimises `f` on `[a, b]` to absolute tolerance `tol` in x by golden
 /// sections with parabolic steps. Returns `(x, f(x))`; never leaves `[a, b]`,
@@ -165,6 +187,33 @@ pub fn root<F: FnMut(f64) -> f64>(mut f: F, a: f64, b: f64, fa: f64, fb: f64, to
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Within two ulp of the correctly rounded `f64::cbrt` over the range
+    /// it is used in and far beyond, exact for cubes of small integers, and
+    /// the library function's answer outside the range.
+    #[test]
+    fn fast_cube_root_agrees_with_the_library() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut worst = 0.0_f64;
+        for _ in 0..200_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+            let x = 10f64.powf(u * 560.0 - 280.0);
+            let (a, b) = (cbrt(x), x.cbrt());
+            worst = worst.max(((a - b) / b).abs() / f64::EPSILON);
+        }
+        assert!(worst <= 2.0, "{worst} ulp");
+        for k in 1..200 {
+            let k = k as f64;
+            assert_eq!(cbrt(k * k * k), k);
+        }
+        for x in [0.0, -8.0, 1e-310, 1e305, f64::INFINITY, f64::NAN] {
+            let (a, b) = (cbrt(x), x.cbrt());
+            assert!(a == b || (a.is_nan() && b.is_nan()), "{x}");
+        }
+    }
 
     #[test]
     fn minimum_of_a_parabola_and_at_an_end() {

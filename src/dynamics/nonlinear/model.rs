@@ -889,7 +889,7 @@ impl NonlinearModel {
             return out;
         }
         // Approach with the rigid point alone: d = gap0 + k0·N^{2/3}/cos δ0.
-        let d_single = rigid.gap + k0 * (out[i0] * out[i0]).cbrt() / rigid.cos;
+        let d_single = rigid.gap + k0 * crate::contact::numeric::cbrt(out[i0] * out[i0]) / rigid.cos;
         if d_single <= other.gap {
             return out;
         }
