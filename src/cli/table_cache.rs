@@ -149,28 +149,73 @@ fn prune(dir: &Path) {
 /// Makes what a command needs from the description (`make`, e.g. the
 /// simulation or the nonlinear model) with the cached tables where there are
 /// any, keeping the tables of a fresh build. `model_of` gives the nonlinear
-/// model inside what `make` returns. A cached table that fails to load is
-/// removed and the description built from its profiles.
+/// model inside what `make` returns. When the cached description fails, the
+/// description is made from its profiles: if that fails too, its error is
+/// the answer (the cache was not the problem and is left alone); if it
+/// works, the cached tables were bad and are replaced, with a warning.
 pub fn build<T, E: std::fmt::Display>(
     desc: &Description,
     base_dir: &Path,
     make: impl Fn(&Description) -> Result<T, E>,
     model_of: impl Fn(&T) -> Option<&NonlinearModel>,
 ) -> Result<T, E> {
-    let files = match lookup(desc, base_dir) {
+    build_with(lookup(desc, base_dir), desc, make, model_of)
+}
+
+/// [`build`] with the cache's answer given.
+fn build_with<T, E: std::fmt::Display>(
+    plan: Plan,
+    desc: &Description,
+    make: impl Fn(&Description) -> Result<T, E>,
+    model_of: impl Fn(&T) -> Option<&NonlinearModel>,
+) -> Result<T, E> {
+    let (files, cache_error) = match plan {
         Plan::None => return make(desc),
         Plan::Hit { desc: cached, files } => match make(&cached) {
             Ok(made) => return Ok(made),
-            Err(e) => {
-                forget(&files, &e);
-                files
-            }
+            Err(e) => (files, Some(e.to_string())),
         },
-        Plan::Miss { files } => files,
+        Plan::Miss { files } => (files, None),
     };
     let made = make(desc)?;
+    if let Some(why) = cache_error {
+        forget(&files, &why);
+    }
     if let Some(model) = model_of(&made) {
         store(&files, model);
     }
     Ok(made)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A cached description that fails, then the profiles' that fails too:
+    /// the error is the profiles' and the cache is left alone. A cached one
+    /// that fails where the profiles' works: the cached file is removed.
+    #[test]
+    fn a_failure_blames_the_cache_only_when_the_profiles_work() {
+        let dir = std::env::temp_dir().join(format!("railfmu-cache-unit-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("entry.csv");
+        let desc = railfmu::vehicle::load("manchester-coach").unwrap();
+        let mut cached = desc.clone();
+        cached.name = "cached".into();
+        let hit = |cached: &Description| Plan::Hit { desc: Box::new(cached.clone()), files: vec![file.clone()] };
+
+        std::fs::write(&file, "entry").unwrap();
+        let both_fail = build_with(hit(&cached), &desc, |d| Err::<(), String>(format!("{} fails", d.name)), |_| None);
+        assert_eq!(both_fail.unwrap_err(), "manchester-coach fails");
+        assert!(file.is_file(), "an error of the description removed the cache entry");
+
+        let only_cached_fails =
+            build_with(hit(&cached), &desc, |d| if d.name == "cached" { Err("bad table".to_string()) } else { Ok(()) }, |_| None);
+        assert!(only_cached_fails.is_ok());
+        assert!(!file.exists(), "the bad cache entry was kept");
+
+        let cached_works = build_with(hit(&cached), &desc, |d| if d.name == "cached" { Ok::<i32, String>(1) } else { Ok(2) }, |_| None);
+        assert_eq!(cached_works.unwrap(), 1);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }
