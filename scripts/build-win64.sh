@@ -23,6 +23,8 @@ linker=x86_64-w64-mingw32-gcc
 dll=target/$target/fmu/railfmu.dll
 
 say() { echo "build-win64: $*" >&2; }
+# shellcheck source=scripts/apt.sh
+. scripts/apt.sh
 
 # The rustup route, when its toolchain has the target.
 use_rustup=0
@@ -39,12 +41,9 @@ if [ "$use_rustup" = 0 ]; then
     [ -d /usr/lib/rustlib/src/rust/library/std ] || missing+=(rust-web-src)
 fi
 if [ ${#missing[@]} -gt 0 ]; then
-    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-        say "installing ${missing[*]}"
-        DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}" >&2 ||
-            { apt-get update >&2 && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}" >&2; }
-    else
-        say "missing: ${missing[*]}; install them (as root: apt-get install ${missing[*]})"
+    say "missing ${missing[*]}: installing them (as root with apt-get)"
+    if ! apt_install "${missing[@]}"; then
+        say "not installed: ${missing[*]}; install them (as root: apt-get install ${missing[*]})"
         say "or add the target to a rustup toolchain (rustup target add $target) and install gcc-mingw-w64-x86-64"
         exit 1
     fi

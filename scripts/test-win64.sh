@@ -31,6 +31,8 @@ fail() {
     exit 1
 }
 say() { echo "test-win64: $*" >&2; }
+# shellcheck source=scripts/apt.sh
+. scripts/apt.sh
 
 # --- tools --------------------------------------------------------------
 need_pkgs=()
@@ -50,13 +52,8 @@ find_wine() {
 }
 find_wine >/dev/null || need_pkgs+=(wine64 wine)
 if [ ${#need_pkgs[@]} -gt 0 ]; then
-    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-        say "installing ${need_pkgs[*]}"
-        DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${need_pkgs[@]}" >&2 ||
-            { apt-get update >&2 && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${need_pkgs[@]}" >&2; }
-    else
-        fail "missing ${need_pkgs[*]}: install them (as root: apt-get install ${need_pkgs[*]})"
-    fi
+    say "missing ${need_pkgs[*]}: installing them (as root with apt-get)"
+    apt_install "${need_pkgs[@]}" || fail "not installed: ${need_pkgs[*]}: install them (as root: apt-get install ${need_pkgs[*]})"
 fi
 wine=$(find_wine) || fail "no wine found after installing wine64 (apt-get install wine64 wine)"
 [ -f "$dll" ] || fail "no win64 DLL at $dll: build it with 'bash scripts/build-win64.sh' (or set RAILFMU_WIN64_DLL)"
