@@ -1,11 +1,15 @@
 //! Issue 14.6: the speed-ups keep the answers. The code as it runs (one
 //! integrator carried across 1 ms communication points, its step size kept,
-//! tolerance 1e-6 with the simulation's absolute part 1e-3 of it, the lean
-//! right-hand side) is compared with a reference of the same equations at
-//! tolerance 1e-9 whose integrator is restarted at every communication
-//! point (its step size chosen afresh each time, as a plain host loop would):
+//! tolerance 1e-6 with the simulation's absolute part 1e-3 of it and the
+//! wheelset spins' scaled by V/r0, the lean right-hand side) is compared
+//! with a reference of the same equations at tolerance 1e-9, every state's
+//! absolute part 1e-12 (no scaling), whose integrator is restarted at every
+//! communication point (its step size chosen afresh each time, as a plain
+//! host loop would):
 //!
-//! * a hunting limit cycle: amplitude and frequency within 0.5 %;
+//! * hunting limit cycles (the three-axle vehicle's on the coned wheel, the
+//!   coach's on S1002/UIC60, the default tolerance of `railfmu hunting`):
+//!   amplitude and frequency within 0.5 %;
 //! * steady curving on the S1002/UIC60 profiles: the wheelsets' lateral
 //!   displacements and yaw angles within 0.1 %.
 //!
@@ -30,9 +34,15 @@ const REFERENCE: Tolerance = Tolerance { rel: 1e-9, abs: 1e-12 };
 
 /// Runs `m` from `x` for `t_end` seconds in 1 ms calls and hands every
 /// communication point's state to `sample`. With `restart` the integrator
-/// forgets its step size before each call.
+/// forgets its step size before each call (the reference); without, it runs
+/// as the simulation does, the spins' absolute tolerance scaled by the model.
 fn run(m: &NonlinearModel, inp: &Inputs, x: &mut [f64], t_end: f64, tol: Tolerance, restart: bool, mut sample: impl FnMut(f64, &[f64])) {
     let mut solver = Dopri5::new(m.n_states());
+    if !restart {
+        let mut scale = vec![1.0; m.n_states()];
+        m.abs_tolerance_scales(inp.speed, &mut scale);
+        solver.set_abs_scale(&scale);
+    }
     let mut rhs = |_t: f64, x: &[f64], dx: &mut [f64]| m.rhs(x, inp, dx);
     let steps = (t_end / H).round() as usize;
     for k in 0..steps {
@@ -47,22 +57,23 @@ fn run(m: &NonlinearModel, inp: &Inputs, x: &mut [f64], t_end: f64, tol: Toleran
 }
 
 /// Amplitude (half peak-to-peak) and frequency (upward zero crossings,
-/// linearly interpolated) of state 0 over the last `window` seconds.
-fn cycle(m: &NonlinearModel, inp: &Inputs, t_end: f64, window: f64, tol: Tolerance, restart: bool) -> (f64, f64) {
+/// linearly interpolated) of state `i` over the last `window` seconds, from
+/// `x_i = start` with every other state 0.
+fn cycle(m: &NonlinearModel, inp: &Inputs, (i, start): (usize, f64), t_end: f64, window: f64, tol: Tolerance, restart: bool) -> (f64, f64) {
     let mut x = vec![0.0; m.n_states()];
-    x[0] = 1e-3;
+    x[i] = start;
     let (mut lo, mut hi) = (f64::MAX, f64::MIN);
     let mut zeros = Vec::new();
-    let mut prev = x[0];
+    let mut prev = x[i];
     run(m, inp, &mut x, t_end, tol, restart, |t, x| {
         if t > t_end - window {
-            lo = lo.min(x[0]);
-            hi = hi.max(x[0]);
-            if prev < 0.0 && x[0] >= 0.0 {
-                zeros.push(t - H + H * (-prev) / (x[0] - prev));
+            lo = lo.min(x[i]);
+            hi = hi.max(x[i]);
+            if prev < 0.0 && x[i] >= 0.0 {
+                zeros.push(t - H + H * (-prev) / (x[i] - prev));
             }
         }
-        prev = x[0];
+        prev = x[i];
     });
     assert!(zeros.len() >= 3, "an oscillation over the last {window} s: {} upward crossings", zeros.len());
     let f = (zeros.len() - 1) as f64 / (zeros[zeros.len() - 1] - zeros[0]);
@@ -83,8 +94,8 @@ fn limit_cycle_amplitude_and_frequency_within_half_a_percent() {
     let m = NonlinearModel::new(&asm, &spec, Path::new(".")).unwrap();
     let ws = vec![WheelsetInput::default(); asm.wheelsets.len()];
     let inp = Inputs { speed: 178.0, mu: 0.3, wheelsets: &ws, actuators: &[] };
-    let (a_fast, f_fast) = cycle(&m, &inp, 10.0, 1.0, FAST, false);
-    let (a_ref, f_ref) = cycle(&m, &inp, 10.0, 1.0, REFERENCE, true);
+    let (a_fast, f_fast) = cycle(&m, &inp, (0, 1e-3), 10.0, 1.0, FAST, false);
+    let (a_ref, f_ref) = cycle(&m, &inp, (0, 1e-3), 10.0, 1.0, REFERENCE, true);
     eprintln!(
         "limit cycle at 178 m/s: tol 1e-6 carried {:.4} mm at {f_fast:.4} Hz; tol 1e-9 restarted {:.4} mm at {f_ref:.4} Hz",
         a_fast * 1e3,
@@ -97,12 +108,33 @@ fn limit_cycle_amplitude_and_frequency_within_half_a_percent() {
 }
 
 /// The Manchester coach on S1002/UIC60 with Shen–Hedrick–Elkins creep at
-/// 30 m/s in a 1200 m curve without cant (unbalanced 0.75 m/s²): run from
-/// the centred state until steady; every wheelset's y and ψ at 6 s.
+/// 64 m/s, started with the leading wheelset at 3 mm: above its nonlinear
+/// critical speed (55.4 m/s, tests/python/test_nonlinear_coach.py) the
+/// leading bogie settles on a limit cycle of about 1.9 mm at 5.5 Hz
+/// (`railfmu hunting`'s diagram in BENCHMARKS.md: 1.868 mm, 5.513 Hz).
+/// Wheelset spins in the error norm scaled as the simulation scales them.
 #[test]
-fn curve_steady_state_within_a_tenth_of_a_percent() {
+fn coach_limit_cycle_on_profiles_within_half_a_percent() {
+    let (asm, m) = coach_on_profiles(64.0);
+    let ws = vec![WheelsetInput::default(); asm.wheelsets.len()];
+    let inp = Inputs { speed: 64.0, mu: 0.3, wheelsets: &ws, actuators: &[] };
+    let lead = (asm.wheelsets[0].iy, 3e-3);
+    let (a_fast, f_fast) = cycle(&m, &inp, lead, 8.0, 1.0, FAST, false);
+    let (a_ref, f_ref) = cycle(&m, &inp, lead, 8.0, 1.0, REFERENCE, true);
+    eprintln!(
+        "coach at 64 m/s: tol 1e-6 carried {:.4} mm at {f_fast:.4} Hz; tol 1e-9 restarted {:.4} mm at {f_ref:.4} Hz",
+        a_fast * 1e3,
+        a_ref * 1e3
+    );
+    assert!(a_ref > 1.5e-3 && a_ref < 2.3e-3, "the coach's limit cycle at 64 m/s: {a_ref} m");
+    assert!((a_fast - a_ref).abs() <= 0.005 * a_ref, "amplitude {a_fast} m vs reference {a_ref} m");
+    assert!((f_fast - f_ref).abs() <= 0.005 * f_ref, "frequency {f_fast} Hz vs reference {f_ref} Hz");
+}
+
+/// The Manchester coach with S1002/UIC60 and Shen–Hedrick–Elkins at `speed`.
+fn coach_on_profiles(speed: f64) -> (Assembly, NonlinearModel) {
     let mut d = vehicle::load("manchester-coach").unwrap();
-    d.speed = 30.0;
+    d.speed = speed;
     let profiles = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles");
     let contact = format!(
         "\n[contact]\nmodel = \"nonlinear\"\nwheel = \"{}\"\nrail = \"{}\"\ncreep_law = \"shen-hedrick-elkins\"\n",
@@ -112,6 +144,15 @@ fn curve_steady_state_within_a_tenth_of_a_percent() {
     let desc = vehicle::Description::from_toml(&(d.to_toml() + &contact), "manchester-coach-nonlinear").unwrap();
     let asm = Assembly::new(&desc).unwrap();
     let m = NonlinearModel::new(&asm, desc.contact.as_ref().unwrap(), Path::new(".")).unwrap();
+    (asm, m)
+}
+
+/// The Manchester coach on S1002/UIC60 with Shen–Hedrick–Elkins creep at
+/// 30 m/s in a 1200 m curve without cant (unbalanced 0.75 m/s²): run from
+/// the centred state until steady; every wheelset's y and ψ at 6 s.
+#[test]
+fn curve_steady_state_within_a_tenth_of_a_percent() {
+    let (asm, m) = coach_on_profiles(30.0);
     let ws = vec![WheelsetInput { kappa: 1.0 / 1200.0, ..Default::default() }; asm.wheelsets.len()];
     let inp = Inputs { speed: 30.0, mu: 0.3, wheelsets: &ws, actuators: &[] };
     let iy: Vec<usize> = (0..asm.wheelsets.len()).map(|k| asm.wheelsets[k].iy).collect();

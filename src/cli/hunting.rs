@@ -7,6 +7,7 @@ use super::common::{VehicleArgs, check_speed};
 use super::plot::{self, Chart, Series};
 use super::progress::Progress as Bar;
 use railfmu::dynamics::hunting::{self, Branch, Cycle, Diagram, Options, Outcome, PatternKind, Progress};
+use railfmu::dynamics::integrate::Tolerance;
 use railfmu::dynamics::nonlinear::{NonlinearModel, linearise};
 use railfmu::dynamics::stability::{self, BifurcationKind};
 use railfmu::vehicle::{Assembly, ContactSpec, Description, ModelKind};
@@ -56,6 +57,10 @@ pub struct Args {
     /// Longest run at one speed, s.
     #[arg(long, default_value_t = 30.0)]
     pub max_time: f64,
+    /// Relative tolerance of the integrator (the absolute one is 1e-3 of it,
+    /// in m and rad for the coordinates, scaled by V/r0 for the wheelset spins).
+    #[arg(long, default_value_t = 1e-6)]
+    pub tolerance: f64,
     /// Cross-check by a slow ramp down in speed at this rate, m/s²: it starts
     /// on the critical branch about 10 m/s above the nonlinear critical speed
     /// and reports where the cycle collapses (a little lower: the decay takes time).
@@ -90,6 +95,9 @@ fn options(args: &Args, mu: f64, clearance: f64) -> Result<Options, String> {
     if !(args.max_time.is_finite() && args.max_time >= 0.1) {
         return Err(format!("--max-time {}: must be at least 0.1 s", args.max_time));
     }
+    if !(args.tolerance.is_finite() && (1e-12..=1e-3).contains(&args.tolerance)) {
+        return Err(format!("--tolerance {}: must be a relative tolerance from 1e-12 to 1e-3", args.tolerance));
+    }
     if let Some(r) = args.ramp
         && !(r.is_finite() && r > 0.0)
     {
@@ -104,6 +112,7 @@ fn options(args: &Args, mu: f64, clearance: f64) -> Result<Options, String> {
     opts.mu = mu;
     opts.resolution = args.resolution;
     opts.settle.max_time = args.max_time;
+    opts.tolerance = Tolerance { rel: args.tolerance, abs: args.tolerance * 1e-3 };
     Ok(opts)
 }
 
@@ -297,7 +306,7 @@ fn json(name: &str, d: &Diagram, opts: &Options, refs: &LinearReferences, ramp: 
         "nonlinear_critical_speed": d.nonlinear_critical_speed,
         "critical_branch": d.critical_branch.map(|i| i + 1),
         "alive_below_from": d.alive_below,
-        "from": opts.v_low, "to": opts.v_high, "step": opts.step, "resolution": opts.resolution,
+        "from": opts.v_low, "to": opts.v_high, "step": opts.step, "resolution": opts.resolution, "tolerance": opts.tolerance.rel,
         "amplitudes": opts.amplitudes, "patterns": opts.patterns.iter().map(|p| p.name()).collect::<Vec<_>>(),
         "branches": branches,
         "ramp": ramp.as_ref().map(|(rate, from, collapse, _)| serde_json::json!({"rate": rate, "from": from, "collapse_speed": collapse})),

@@ -662,6 +662,9 @@ impl<'a> Problem<'a> {
         let mut x = self.state_of(&z);
         let inputs = self.inputs();
         let mut solver = Solver::new(ns, opts.solver.implicit_at(self.curve.speed));
+        let mut scale = vec![1.0; ns];
+        self.model.abs_tolerance_scales(self.curve.speed, &mut scale);
+        solver.set_abs_scale(&scale);
         let mut rhs = |_t: f64, x: &[f64], dx: &mut [f64]| self.model.rhs(x, &inputs, dx);
         let mut dx = vec![0.0; ns];
         let mut threshold = opts.settle_rate;
@@ -780,6 +783,13 @@ enum Solver {
 impl Solver {
     fn new(n: usize, implicit: bool) -> Solver {
         if implicit { Solver::Implicit(Box::new(Rosenbrock23::new(n))) } else { Solver::Explicit(Box::new(Dopri5::new(n))) }
+    }
+
+    fn set_abs_scale(&mut self, scale: &[f64]) {
+        match self {
+            Solver::Explicit(s) => s.set_abs_scale(scale),
+            Solver::Implicit(s) => s.set_abs_scale(scale),
+        }
     }
 
     fn integrate<F>(&mut self, f: &mut F, t0: f64, t1: f64, x: &mut [f64], tol: Tolerance) -> Result<(), IntegrationError>

@@ -13,7 +13,9 @@
 //! ```
 
 /// Error tolerance: a step is accepted when the local error of every
-/// component i is below `abs + rel·|x_i|`.
+/// component i is below `abs·w_i + rel·|x_i|`, where `w_i` is the
+/// component's absolute-tolerance scale (1 unless the integrator was given
+/// scales, see [`Dopri5::set_abs_scale`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tolerance {
     /// Relative tolerance.
@@ -73,6 +75,7 @@ pub struct Dopri5 {
     tmp: Vec<f64>,
     h: f64,
     fsal_valid: bool,
+    abs_scale: Vec<f64>,
     /// Steps taken (accepted and rejected) since construction.
     pub steps: u64,
 }
@@ -80,7 +83,7 @@ pub struct Dopri5 {
 impl Dopri5 {
     /// An integrator for `n` states.
     pub fn new(n: usize) -> Dopri5 {
-        Dopri5 { k: std::array::from_fn(|_| vec![0.0; n]), tmp: vec![0.0; n], h: 0.0, fsal_valid: false, steps: 0 }
+        Dopri5 { k: std::array::from_fn(|_| vec![0.0; n]), tmp: vec![0.0; n], h: 0.0, fsal_valid: false, abs_scale: vec![1.0; n], steps: 0 }
     }
 
     /// The step size the next call starts with (0: choose one).
@@ -93,6 +96,15 @@ impl Dopri5 {
     /// bit for bit only if this is restored too.
     pub fn set_step_size(&mut self, h: f64) {
         self.h = if h.is_finite() && h > 0.0 { h } else { 0.0 };
+    }
+
+    /// Sets each component's absolute-tolerance scale: component i is held
+    /// to `tol.abs·scale[i] + tol.rel·|x_i|`. States of different units or
+    /// sizes (a spin speed beside a displacement) each get the absolute
+    /// tolerance that means the same accuracy. Entries that are not finite
+    /// and > 0, and components beyond `scale`, keep the scale 1.
+    pub fn set_abs_scale(&mut self, scale: &[f64]) {
+        set_scale(&mut self.abs_scale, scale);
     }
 
     /// Forgets the step size and the stored derivative (call after the
@@ -117,7 +129,7 @@ impl Dopri5 {
         f(t0, x, &mut self.k[0]);
         self.fsal_valid = true;
         if self.h <= 0.0 || !self.h.is_finite() {
-            self.h = initial_step(x, &self.k[0], span, tol);
+            self.h = initial_step(x, &self.k[0], span, tol, &self.abs_scale);
         }
         let mut t = t0;
         let mut count = 0usize;
@@ -150,7 +162,7 @@ impl Dopri5 {
                 for (s, es) in E.iter().enumerate() {
                     e += es * self.k[s][i];
                 }
-                let scale = tol.abs + tol.rel * x[i].abs().max(self.tmp[i].abs());
+                let scale = tol.abs * self.abs_scale[i] + tol.rel * x[i].abs().max(self.tmp[i].abs());
                 err = err.max((h * e / scale).abs());
             }
             self.steps += 1;
@@ -183,12 +195,24 @@ impl Dopri5 {
     }
 }
 
+/// Copies `scale` into `into` (the integrator's per-component scales),
+/// entry by entry; an entry that is not finite and > 0, and every component
+/// beyond `scale`, gets 1.
+pub(crate) fn set_scale(into: &mut [f64], scale: &[f64]) {
+    for (i, w) in into.iter_mut().enumerate() {
+        *w = match scale.get(i) {
+            Some(&s) if s.is_finite() && s > 0.0 => s,
+            _ => 1.0,
+        };
+    }
+}
+
 /// Hairer's starting step heuristic (simplified).
-fn initial_step(x: &[f64], dx: &[f64], span: f64, tol: Tolerance) -> f64 {
+fn initial_step(x: &[f64], dx: &[f64], span: f64, tol: Tolerance, abs_scale: &[f64]) -> f64 {
     let mut d0 = 0.0f64;
     let mut d1 = 0.0f64;
-    for (xi, di) in x.iter().zip(dx) {
-        let sc = tol.abs + tol.rel * xi.abs();
+    for ((xi, di), w) in x.iter().zip(dx).zip(abs_scale) {
+        let sc = tol.abs * w + tol.rel * xi.abs();
         d0 = d0.max((xi / sc).abs());
         d1 = d1.max((di / sc).abs());
     }
@@ -219,6 +243,49 @@ mod tests {
         let wd = w * (1.0 - z * z).sqrt();
         let exact = (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin());
         assert!((x[0] - exact).abs() < 1e-7, "{} vs {}", x[0], exact);
+    }
+
+    /// A component with a larger absolute-tolerance scale is held to that
+    /// looser tolerance: the steps depend on the scaled error only, and each
+    /// component's global error stays within its own tolerance times the
+    /// number of steps (local errors add up at most).
+    #[test]
+    fn abs_scale_sets_each_components_tolerance() {
+        // Two uncoupled components, the second 1000 times larger.
+        let mut f = |t: f64, _x: &[f64], d: &mut [f64]| {
+            d[0] = (10.0 * t).cos();
+            d[1] = 1e3 * (10.0 * t).cos();
+        };
+        let exact = (10.0f64).sin() / 10.0;
+        let tol = Tolerance { rel: 0.0, abs: 1e-10 };
+        let run = |scale: &[f64], f: &mut dyn FnMut(f64, &[f64], &mut [f64])| {
+            let mut s = Dopri5::new(2);
+            s.set_abs_scale(scale);
+            let mut x = vec![0.0, 0.0];
+            s.integrate(&mut |t, x: &[f64], d: &mut [f64]| f(t, x, d), 0.0, 1.0, &mut x, tol).unwrap();
+            (s.steps, x)
+        };
+        let (steps_1, x1) = run(&[1.0, 1.0], &mut f);
+        let (steps_s, xs) = run(&[1.0, 1e3], &mut f);
+        // Unscaled, the large component sets the steps; scaled to its size,
+        // both components ask for the same accuracy and the step count is
+        // that of the small component alone (its error controls).
+        let (steps_0, _) = {
+            let mut g = |t: f64, _x: &[f64], d: &mut [f64]| {
+                d[0] = (10.0 * t).cos();
+                d[1] = 0.0;
+            };
+            run(&[1.0, 1.0], &mut g)
+        };
+        assert!(steps_s < steps_1, "scaled {steps_s} vs unscaled {steps_1} steps");
+        assert_eq!(steps_s, steps_0, "the scaled large component must cost no steps of its own");
+        for (x, steps, label) in [(&x1, steps_1, "unscaled"), (&xs, steps_s, "scaled")] {
+            assert!((x[0] - exact).abs() <= steps as f64 * 1e-10, "{label}: {} vs {exact}", x[0]);
+        }
+        assert!((xs[1] - 1e3 * exact).abs() <= steps_s as f64 * 1e-7, "scaled: {} vs {}", xs[1], 1e3 * exact);
+        // Entries that are not > 0 and finite count as 1.
+        let (steps_bad, _) = run(&[f64::NAN, -1.0], &mut f);
+        assert_eq!(steps_bad, steps_1);
     }
 
     #[test]

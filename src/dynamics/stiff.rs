@@ -65,6 +65,8 @@ pub struct Rosenbrock23 {
     xs: Vec<f64>,
     xn: Vec<f64>,
     tmp: Vec<f64>,
+    /// Absolute-tolerance scale per component (see [`Rosenbrock23::set_abs_scale`]).
+    abs_scale: Vec<f64>,
     /// Steps taken (accepted and rejected) since construction.
     pub steps: u64,
     /// Right-hand-side evaluations since construction (Jacobians included).
@@ -91,6 +93,7 @@ impl Rosenbrock23 {
             xs: vec![0.0; n],
             xn: vec![0.0; n],
             tmp: vec![0.0; n],
+            abs_scale: vec![1.0; n],
             steps: 0,
             evaluations: 0,
             jacobians: 0,
@@ -116,6 +119,12 @@ impl Rosenbrock23 {
     /// Sets the step size the next call starts with (0: choose one).
     pub fn set_step_size(&mut self, h: f64) {
         self.h = if h.is_finite() && h > 0.0 { h } else { 0.0 };
+    }
+
+    /// Sets each component's absolute-tolerance scale, as
+    /// [`Dopri5::set_abs_scale`](crate::dynamics::integrate::Dopri5::set_abs_scale) does.
+    pub fn set_abs_scale(&mut self, scale: &[f64]) {
+        crate::dynamics::integrate::set_scale(&mut self.abs_scale, scale);
     }
 
     /// Forgets the step size and the Jacobian (call after the state or the
@@ -188,7 +197,7 @@ impl Rosenbrock23 {
         if self.f0.iter().any(|v| !v.is_finite()) {
             return Err(IntegrationError::NonFinite(t));
         }
-        let mut h = if self.h > 0.0 { self.h.min(span) } else { initial_step(x, &self.f0, span, tol) };
+        let mut h = if self.h > 0.0 { self.h.min(span) } else { initial_step(x, &self.f0, span, tol, &self.abs_scale) };
         let mut taken = 0usize;
         let mut k1 = vec![0.0; n];
         let mut k2 = vec![0.0; n];
@@ -256,7 +265,7 @@ impl Rosenbrock23 {
             let mut finite = true;
             for i in 0..n {
                 let e = h / 6.0 * (k1[i] - 2.0 * k2[i] + k3[i]);
-                let sc = tol.abs + tol.rel * x[i].abs().max(self.xn[i].abs());
+                let sc = tol.abs * self.abs_scale[i] + tol.rel * x[i].abs().max(self.xn[i].abs());
                 let r = e / sc;
                 finite &= r.is_finite() && self.f2[i].is_finite();
                 err = err.max(r.abs());
@@ -300,11 +309,11 @@ impl Rosenbrock23 {
 
 /// A first step from the size of the derivative (Hairer–Nørsett–Wanner's
 /// simple estimate), capped by the interval.
-fn initial_step(x: &[f64], f: &[f64], span: f64, tol: Tolerance) -> f64 {
+fn initial_step(x: &[f64], f: &[f64], span: f64, tol: Tolerance, abs_scale: &[f64]) -> f64 {
     let mut d0: f64 = 0.0;
     let mut d1: f64 = 0.0;
-    for (xi, fi) in x.iter().zip(f) {
-        let sc = tol.abs + tol.rel * xi.abs();
+    for ((xi, fi), w) in x.iter().zip(f).zip(abs_scale) {
+        let sc = tol.abs * w + tol.rel * xi.abs();
         d0 = d0.max((xi / sc).abs());
         d1 = d1.max((fi / sc).abs());
     }

@@ -303,6 +303,8 @@ struct Work {
     base: Vec<WheelsetInput>,
     /// Actuator forces (held over a step).
     act: Vec<f64>,
+    /// Absolute-tolerance scale per state (the nonlinear model's).
+    abs_scale: Vec<f64>,
 }
 
 impl Simulation {
@@ -708,8 +710,9 @@ impl Simulation {
         self.fill_wheelset_inputs();
         let implicit = self.desc.solver.implicit_at(v);
         let Simulation { work, state, offsets, track, solver, stiff, .. } = self;
-        let Work { x, wi, base, cursor, act, .. } = work;
+        let Work { x, wi, base, cursor, act, abs_scale, .. } = work;
         x.copy_from_slice(&state.x);
+        nl.abs_tolerance_scales(v, abs_scale);
         wi.copy_from_slice(base);
         let (history, track) = (&state.history, track.as_deref());
         let mut rhs = |tt: f64, x: &[f64], dx: &mut [f64]| {
@@ -727,9 +730,11 @@ impl Simulation {
         };
         let result = if implicit {
             stiff.set_step_size(state.step_size);
+            stiff.set_abs_scale(abs_scale);
             stiff.integrate(&mut rhs, t, t + h, x, tol)
         } else {
             solver.set_step_size(state.step_size);
+            solver.set_abs_scale(abs_scale);
             solver.integrate(&mut rhs, t, t + h, x, tol)
         };
         match result {
@@ -867,6 +872,7 @@ impl Simulation {
             wi: vec![WheelsetInput::default(); nw],
             base: vec![WheelsetInput::default(); nw],
             act: vec![0.0; self.idx.actuators.len()],
+            abs_scale: vec![1.0; ns],
         };
         self.stability_speed = f64::NAN;
         self.outputs_dirty = true;

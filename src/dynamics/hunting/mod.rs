@@ -115,7 +115,12 @@ pub struct Options {
 impl Options {
     /// Defaults between `v_low` and `v_high` with the given starting
     /// amplitudes: every pattern, 2 m/s steps, μ = 0.3, 0.25 m/s resolution,
-    /// hunting share 0.2, [`Settle::default`], rel 1e-7 / abs 1e-10.
+    /// hunting share 0.2, [`Settle::default`], rel 1e-6 / abs 1e-9 (the
+    /// simulation's default; the spins' absolute part scaled by
+    /// [`NonlinearModel::abs_tolerance_scales`]). On the Manchester coach's
+    /// diagram from 120 to 40 m/s this gives the branches, merges and fold
+    /// of rel 1e-8, amplitudes within 0.06 % and frequencies within 0.04 %
+    /// (BENCHMARKS.md), at a third of the time.
     pub fn new(v_low: f64, v_high: f64, amplitudes: Vec<f64>) -> Options {
         Options {
             v_low,
@@ -127,7 +132,7 @@ impl Options {
             resolution: 0.25,
             hunting_share: 0.2,
             settle: Settle::default(),
-            tolerance: Tolerance { rel: 1e-8, abs: 1e-11 },
+            tolerance: Tolerance { rel: 1e-6, abs: 1e-9 },
         }
     }
 }
@@ -568,6 +573,7 @@ pub fn ramp(
     let speed = |t: f64| v_start - rate * t;
     let mut rhs = |t: f64, x: &[f64], dx: &mut [f64]| model.rhs(x, &Inputs { speed: speed(t), mu, wheelsets: &ws, actuators: &[] }, dx);
     let mut solver = Dopri5::new(model.n_states());
+    let mut scale = vec![1.0; model.n_states()];
     let h = sample_step;
     let steps = ((v_start - v_end) / rate / h).ceil() as usize;
     let mut tracker = run::Periods::new(&[x[observed]], 0);
@@ -575,6 +581,8 @@ pub fn ramp(
     for k in 0..steps {
         let t0 = k as f64 * h;
         let t = t0 + h;
+        model.abs_tolerance_scales(speed(t0), &mut scale);
+        solver.set_abs_scale(&scale);
         solver.integrate(&mut rhs, t0, t, x, tol).map_err(|source| HuntingError::Integration { speed: speed(t), source })?;
         if k % 50 == 49 {
             model.validity(x, &Inputs { speed: speed(t), mu, wheelsets: &ws, actuators: &[] }).map_err(|reason| HuntingError::Invalid {

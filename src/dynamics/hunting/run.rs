@@ -188,6 +188,9 @@ pub fn run_at(model: &NonlinearModel, spec: &RunSpec, x: &mut [f64]) -> Cycle {
     let inp = Inputs { speed: spec.speed, mu: spec.mu, wheelsets: &ws, actuators: &[] };
     let mut rhs = |_t: f64, x: &[f64], dx: &mut [f64]| model.rhs(x, &inp, dx);
     let mut solver = Dopri5::new(model.n_states());
+    let mut scale = vec![1.0; model.n_states()];
+    model.abs_tolerance_scales(spec.speed, &mut scale);
+    solver.set_abs_scale(&scale);
     let h = s.sample_step;
     let steps = (s.max_time / h).ceil() as usize;
     let decay_at = (s.decay_fraction * spec.reference.abs()).max(s.floor);

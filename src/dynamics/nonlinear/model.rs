@@ -569,6 +569,26 @@ impl NonlinearModel {
         2 * self.n + self.branches.len() + k
     }
 
+    /// The absolute-tolerance scale of each state at `speed` (m/s), relative
+    /// to the coordinates' (see
+    /// [`Dopri5::set_abs_scale`](crate::dynamics::integrate::Dopri5::set_abs_scale)):
+    /// 1 for the coordinates, their rates and the series coordinates, and
+    /// `V/r_ref` (1/s) for each wheelset's spin deviation s, so that an error
+    /// in s is weighed by the creepage it makes: ξx changes by `r_ref·Δs/V`,
+    /// and a spin error of `V/r_ref · ε` gives the longitudinal creepage that a
+    /// yaw error ε gives laterally. Without it the spins' absolute tolerance,
+    /// in rad/s, is 100 times tighter in creepage than the coordinates' at
+    /// 50 m/s and sets most of the steps of a profile run.
+    pub fn abs_tolerance_scales(&self, speed: f64, out: &mut [f64]) {
+        out.fill(1.0);
+        let v = if speed.is_finite() { speed.max(MIN_SPEED) } else { MIN_SPEED };
+        for (k, w) in self.ws.iter().enumerate() {
+            if let Some(o) = out.get_mut(self.spin_index(k)) {
+                *o = v / w.r_ref;
+            }
+        }
+    }
+
     /// Reference radius of wheelset k's spin deviation (Ω = V/r_ref + s), m.
     pub fn reference_radius(&self, k: usize) -> f64 {
         self.ws[k].r_ref
