@@ -623,6 +623,7 @@ fn hunting() {
         add("--pattern", &b, &["--pattern", "in-phase"]),
         add("--resolution", &b, &["--resolution", "1.0"]),
         set("--max-time", &b, "6"),
+        add("--tolerance", &b, &["--tolerance", "1e-3"]),
         add("--ramp", &b, &["--ramp", "0.5"]),
         add("--json", &b, &["--json"]),
         add("--plot", &b, &["--plot", "hunting.svg"]),

@@ -381,6 +381,9 @@ fn hunting_command_json_plot_and_errors() {
         (&["--from", "100", "--to", "120", "--resolution=-1"][..], "--resolution"),
         (&["--from", "100", "--to", "120", "--max-time", "0"][..], "--max-time"),
         (&["--from", "100", "--to", "120", "--ramp", "0"][..], "--ramp"),
+        (&["--from", "100", "--to", "120", "--tolerance", "0"][..], "--tolerance"),
+        (&["--from", "100", "--to", "120", "--tolerance", "0.5"][..], "--tolerance"),
+        (&["--from", "100", "--to", "120", "--tolerance", "NaN"][..], "--tolerance"),
         (&["--from", "100", "--to", "120", "--pattern", "sideways"][..], "--pattern"),
     ] {
         let out = railfmu(&[&["hunting", THREE_AXLE][..], args].concat());
