@@ -133,6 +133,11 @@ impl Dopri5 {
         }
         let mut t = t0;
         let mut count = 0usize;
+        // After a rejected step the next accepted one may not grow the step
+        // (Hairer, Nørsett & Wanner's rule for DOPRI5): growing straight
+        // back into the error that was just refused is what makes a run
+        // over a non-smooth contact reject a third of its steps.
+        let mut after_rejection = false;
         while t < t1 {
             count += 1;
             if count > MAX_STEPS {
@@ -170,14 +175,19 @@ impl Dopri5 {
                 if self.tmp.iter().any(|v| !v.is_finite()) && h < 1e-12 {
                     return Err(IntegrationError::NonFinite(t));
                 }
+                after_rejection = true;
                 self.h = h * 0.1;
                 if self.h < 1e-14 * t1.abs().max(1.0) {
                     return Err(IntegrationError::NonFinite(t));
                 }
                 continue;
             }
-            let factor = if err == 0.0 { 5.0 } else { (0.9 * err.powf(-0.2)).clamp(0.2, 5.0) };
+            let mut factor = if err == 0.0 { 5.0 } else { (0.9 * err.powf(-0.2)).clamp(0.2, 5.0) };
             if err <= 1.0 {
+                if after_rejection {
+                    factor = factor.min(1.0);
+                }
+                after_rejection = false;
                 t = if last { t1 } else { t + h };
                 x.copy_from_slice(&self.tmp);
                 self.k.swap(0, 6);
@@ -185,6 +195,7 @@ impl Dopri5 {
                     self.h = h * factor;
                 }
             } else {
+                after_rejection = true;
                 self.h = h * factor.min(1.0);
                 if self.h < f64::EPSILON * t.abs().max(1.0) * 4.0 {
                     return Err(IntegrationError::StepUnderflow { t, h: self.h });
@@ -286,6 +297,53 @@ mod tests {
         // Entries that are not > 0 and finite count as 1.
         let (steps_bad, _) = run(&[f64::NAN, -1.0], &mut f);
         assert_eq!(steps_bad, steps_1);
+    }
+
+    /// The step sizes of a run, read from the times the stages are
+    /// evaluated at (six per step after the call's first evaluation: t + h/5
+    /// … t + h), each with whether it was rejected (the next step starts at
+    /// the same t).
+    fn steps_taken(times: &[f64]) -> Vec<(f64, f64, bool)> {
+        let groups: Vec<&[f64]> = times[1..].chunks(6).collect();
+        let starts: Vec<(f64, f64)> = groups
+            .iter()
+            .map(|g| {
+                let h = (g[5] - g[0]) / 0.8;
+                (g[0] - 0.2 * h, h)
+            })
+            .collect();
+        starts.iter().enumerate().map(|(i, &(t, h))| (t, h, starts.get(i + 1).is_some_and(|n| (n.0 - t).abs() <= 1e-9 * h))).collect()
+    }
+
+    /// After a rejected step, the accepted step that follows does not let
+    /// the next one grow; other accepted steps may grow. The forcing has a
+    /// kink in its derivative at every 0.1 s, where steps are refused.
+    #[test]
+    fn no_growth_right_after_a_rejection() {
+        let mut times = Vec::new();
+        let mut f = |t: f64, x: &[f64], d: &mut [f64]| {
+            times.push(t);
+            let phase = (t * 10.0).fract();
+            d[0] = -x[0] + phase * phase.sqrt();
+        };
+        let mut x = vec![0.0];
+        let mut s = Dopri5::new(1);
+        s.integrate(&mut f, 0.0, 1.0, &mut x, Tolerance { rel: 1e-8, abs: 1e-10 }).unwrap();
+        let steps = steps_taken(&times);
+        assert_eq!(steps.len() as u64, s.steps);
+        let mut rejections = 0;
+        let mut grew = 0;
+        for w in steps.windows(3) {
+            let [(_, _, r0), (_, h1, r1), (_, h2, _)] = [w[0], w[1], w[2]];
+            if r0 && !r1 {
+                rejections += 1;
+                assert!(h2 <= h1 * (1.0 + 1e-9), "grew from {h1} to {h2} right after a rejection");
+            }
+            if !r0 && !r1 && h2 > h1 * 1.01 {
+                grew += 1;
+            }
+        }
+        assert!(rejections >= 5 && grew >= 5, "{rejections} rejections followed, {grew} growing steps in {} steps", steps.len());
     }
 
     #[test]
