@@ -269,15 +269,15 @@ mod tests {
         };
         let exact = (10.0f64).sin() / 10.0;
         let tol = Tolerance { rel: 0.0, abs: 1e-10 };
-        let run = |scale: &[f64], f: &mut dyn FnMut(f64, &[f64], &mut [f64])| {
+        fn run(scale: &[f64], tol: Tolerance, mut f: impl FnMut(f64, &[f64], &mut [f64])) -> (u64, Vec<f64>) {
             let mut s = Dopri5::new(2);
             s.set_abs_scale(scale);
             let mut x = vec![0.0, 0.0];
-            s.integrate(&mut |t, x: &[f64], d: &mut [f64]| f(t, x, d), 0.0, 1.0, &mut x, tol).unwrap();
+            s.integrate(&mut f, 0.0, 1.0, &mut x, tol).unwrap();
             (s.steps, x)
-        };
-        let (steps_1, x1) = run(&[1.0, 1.0], &mut f);
-        let (steps_s, xs) = run(&[1.0, 1e3], &mut f);
+        }
+        let (steps_1, x1) = run(&[1.0, 1.0], tol, &mut f);
+        let (steps_s, xs) = run(&[1.0, 1e3], tol, &mut f);
         // Unscaled, the large component sets the steps; scaled to its size,
         // both components ask for the same accuracy and the step count is
         // that of the small component alone (its error controls).
@@ -286,7 +286,7 @@ mod tests {
                 d[0] = (10.0 * t).cos();
                 d[1] = 0.0;
             };
-            run(&[1.0, 1.0], &mut g)
+            run(&[1.0, 1.0], tol, &mut g)
         };
         assert!(steps_s < steps_1, "scaled {steps_s} vs unscaled {steps_1} steps");
         assert_eq!(steps_s, steps_0, "the scaled large component must cost no steps of its own");
@@ -295,7 +295,7 @@ mod tests {
         }
         assert!((xs[1] - 1e3 * exact).abs() <= steps_s as f64 * 1e-7, "scaled: {} vs {}", xs[1], 1e3 * exact);
         // Entries that are not > 0 and finite count as 1.
-        let (steps_bad, _) = run(&[f64::NAN, -1.0], &mut f);
+        let (steps_bad, _) = run(&[f64::NAN, -1.0], tol, &mut f);
         assert_eq!(steps_bad, steps_1);
     }
 
