@@ -589,6 +589,9 @@ impl Simulation {
         let s0 = self.state.distance;
         history::record(&mut self.state.history, s0, self.state.values[self.idx.y0]);
         self.prune_history();
+        // The absolute part: 1e-3 of the relative one in m, rad and m/s (the
+        // scale of a coordinate); the nonlinear model's spins scale it by V/r0
+        // (`NonlinearModel::abs_tolerance_scales`).
         let tol = match self.state.tolerance {
             Some(r) => Tolerance { rel: r, abs: r * 1e-3 },
             None => Tolerance::default(),

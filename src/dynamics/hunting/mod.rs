@@ -119,7 +119,7 @@ impl Options {
     /// simulation's default; the spins' absolute part scaled by
     /// [`NonlinearModel::abs_tolerance_scales`]). On the Manchester coach's
     /// diagram from 120 to 40 m/s this gives the branches, merges and fold
-    /// of rel 1e-8, amplitudes within 0.06 % and frequencies within 0.04 %
+    /// of rel 1e-8, amplitudes within 0.1 % and frequencies within 0.03 %
     /// (BENCHMARKS.md), at a third of the time.
     pub fn new(v_low: f64, v_high: f64, amplitudes: Vec<f64>) -> Options {
         Options {
