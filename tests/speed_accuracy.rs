@@ -94,17 +94,24 @@ fn limit_cycle_amplitude_and_frequency_within_half_a_percent() {
     let m = NonlinearModel::new(&asm, &spec, Path::new(".")).unwrap();
     let ws = vec![WheelsetInput::default(); asm.wheelsets.len()];
     let inp = Inputs { speed: 178.0, mu: 0.3, wheelsets: &ws, actuators: &[] };
-    let (a_fast, f_fast) = cycle(&m, &inp, (0, 1e-3), 10.0, 1.0, FAST, false);
-    let (a_ref, f_ref) = cycle(&m, &inp, (0, 1e-3), 10.0, 1.0, REFERENCE, true);
+    // A limit cycle, not decay or divergence (the flange bounds it, 5–10 mm).
+    cycles_agree("three-axle at 178 m/s", &m, &inp, (0, 1e-3), 10.0, (5e-3, 10e-3));
+}
+
+/// The cycle of the running code against the reference's from the same
+/// start: the reference's amplitude within `expected` (m), the running
+/// code's amplitude and frequency within 0.5 % of it.
+fn cycles_agree(label: &str, m: &NonlinearModel, inp: &Inputs, start: (usize, f64), t_end: f64, expected: (f64, f64)) {
+    let (a_fast, f_fast) = cycle(m, inp, start, t_end, 1.0, FAST, false);
+    let (a_ref, f_ref) = cycle(m, inp, start, t_end, 1.0, REFERENCE, true);
     eprintln!(
-        "limit cycle at 178 m/s: tol 1e-6 carried {:.4} mm at {f_fast:.4} Hz; tol 1e-9 restarted {:.4} mm at {f_ref:.4} Hz",
+        "{label}: tol 1e-6 carried {:.4} mm at {f_fast:.4} Hz; tol 1e-9 restarted {:.4} mm at {f_ref:.4} Hz",
         a_fast * 1e3,
         a_ref * 1e3
     );
-    // A limit cycle, not decay or divergence (the flange bounds it, 5–10 mm).
-    assert!(a_ref > 5e-3 && a_ref < 10e-3, "flange-bounded cycle: {a_ref} m");
-    assert!((a_fast - a_ref).abs() <= 0.005 * a_ref, "amplitude {a_fast} m vs reference {a_ref} m");
-    assert!((f_fast - f_ref).abs() <= 0.005 * f_ref, "frequency {f_fast} Hz vs reference {f_ref} Hz");
+    assert!(a_ref > expected.0 && a_ref < expected.1, "{label}: the reference's cycle {a_ref} m, expected {expected:?}");
+    assert!((a_fast - a_ref).abs() <= 0.005 * a_ref, "{label}: amplitude {a_fast} m vs reference {a_ref} m");
+    assert!((f_fast - f_ref).abs() <= 0.005 * f_ref, "{label}: frequency {f_fast} Hz vs reference {f_ref} Hz");
 }
 
 /// The Manchester coach on S1002/UIC60 with Shen–Hedrick–Elkins creep at
@@ -118,17 +125,7 @@ fn coach_limit_cycle_on_profiles_within_half_a_percent() {
     let (asm, m) = coach_on_profiles(64.0);
     let ws = vec![WheelsetInput::default(); asm.wheelsets.len()];
     let inp = Inputs { speed: 64.0, mu: 0.3, wheelsets: &ws, actuators: &[] };
-    let lead = (asm.wheelsets[0].iy, 3e-3);
-    let (a_fast, f_fast) = cycle(&m, &inp, lead, 8.0, 1.0, FAST, false);
-    let (a_ref, f_ref) = cycle(&m, &inp, lead, 8.0, 1.0, REFERENCE, true);
-    eprintln!(
-        "coach at 64 m/s: tol 1e-6 carried {:.4} mm at {f_fast:.4} Hz; tol 1e-9 restarted {:.4} mm at {f_ref:.4} Hz",
-        a_fast * 1e3,
-        a_ref * 1e3
-    );
-    assert!(a_ref > 1.5e-3 && a_ref < 2.3e-3, "the coach's limit cycle at 64 m/s: {a_ref} m");
-    assert!((a_fast - a_ref).abs() <= 0.005 * a_ref, "amplitude {a_fast} m vs reference {a_ref} m");
-    assert!((f_fast - f_ref).abs() <= 0.005 * f_ref, "frequency {f_fast} Hz vs reference {f_ref} Hz");
+    cycles_agree("coach at 64 m/s", &m, &inp, (asm.wheelsets[0].iy, 3e-3), 8.0, (1.5e-3, 2.3e-3));
 }
 
 /// The Manchester coach with S1002/UIC60 and Shen–Hedrick–Elkins at `speed`.
