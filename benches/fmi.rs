@@ -29,6 +29,9 @@
 #[path = "../tests/fmi_common/mod.rs"]
 mod fmi_common;
 
+mod common;
+
+use common::{coach_nonlinear, irregularity};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use fmi_common::*;
 use std::hint::black_box;
@@ -64,26 +67,6 @@ static GLOBAL: Counting = Counting;
 
 fn allocations() -> u64 {
     ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed)
-}
-
-/// The B1 vehicle: the built-in Manchester coach with its `[contact]` set in
-/// code to the nonlinear model on the S1002/UIC60 profiles of the shared
-/// data (paths from the crate root).
-fn coach_nonlinear() -> railfmu::vehicle::Description {
-    let mut d = railfmu::vehicle::load("manchester-coach").unwrap();
-    d.speed = 50.0;
-    let profiles = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles");
-    let contact = format!(
-        "\n[contact]\nmodel = \"nonlinear\"\nwheel = \"{}\"\nrail = \"{}\"\ncreep_law = \"shen-hedrick-elkins\"\n",
-        profiles.join("MBench_S1002_v3.prw").display(),
-        profiles.join("MBench_UIC60_v3.prr").display()
-    );
-    railfmu::vehicle::Description::from_toml(&(d.to_toml() + &contact), "manchester-coach-nonlinear").unwrap()
-}
-
-/// The B1 irregularity: ERRI B176 low level, 3–70 m, seed 7.
-fn irregularity() -> railfmu::track::GeneratedAlignment {
-    railfmu::track::GeneratedAlignment::new(&railfmu::track::Spectrum::erri_low(), 7, &Default::default()).unwrap()
 }
 
 /// Allocations per `do_step` of `sim` over `n` steps after a warm-up (so

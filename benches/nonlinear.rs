@@ -19,6 +19,9 @@
 //! `RAILFMU_PROBE_ONLY=counts` skips criterion; `RAILFMU_PROBE_TOL` sets the
 //! tolerance (default 1e-6).
 
+mod common;
+
+use common::{coach_nonlinear, irregularity};
 use criterion::{Criterion, criterion_group, criterion_main};
 use railfmu::dynamics::nonlinear::{Inputs, NonlinearModel, WheelsetInput};
 use railfmu::simulation::{Simulation, StepOutcome};
@@ -27,22 +30,6 @@ use std::io::Write;
 use std::time::{Duration, Instant};
 
 const H: f64 = 1e-3;
-
-fn coach_nonlinear() -> railfmu::vehicle::Description {
-    let mut d = railfmu::vehicle::load("manchester-coach").unwrap();
-    d.speed = 50.0;
-    let profiles = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles");
-    let contact = format!(
-        "\n[contact]\nmodel = \"nonlinear\"\nwheel = \"{}\"\nrail = \"{}\"\ncreep_law = \"shen-hedrick-elkins\"\n",
-        profiles.join("MBench_S1002_v3.prw").display(),
-        profiles.join("MBench_UIC60_v3.prr").display()
-    );
-    railfmu::vehicle::Description::from_toml(&(d.to_toml() + &contact), "manchester-coach-nonlinear").unwrap()
-}
-
-fn irregularity() -> railfmu::track::GeneratedAlignment {
-    railfmu::track::GeneratedAlignment::new(&railfmu::track::Spectrum::erri_low(), 7, &Default::default()).unwrap()
-}
 
 /// CPU time (user + system) of this process, s (clock ticks of 10 ms).
 fn cpu_time() -> f64 {
