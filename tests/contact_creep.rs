@@ -47,7 +47,7 @@ fn names_parse_and_unknown_names_list_the_allowed_ones() {
 
 #[test]
 fn linear_law_is_kalkers_with_theory_signs() {
-    // THEORY §2: Fx = −f11ξx, Fy = −f22ξy − f23ω, Mz = f23ξy − f33ω.
+    // docs/EQUATIONS.md §2: Fx = −f11ξx, Fy = −f22ξy − f23ω, Mz = f23ξy − f33ω.
     let p = patch(6e-3, 4e-3);
     let f = CreepLaw::Linear.forces(&p, &input(1e-3, -2e-3, 0.3));
     assert!((f.fx + p.f11() * 1e-3).abs() < 1e-9 * p.f11());

@@ -1,4 +1,4 @@
-//! Flange contact and derailment quotients (THEORY §6, Wickens §1.6).
+//! Flange contact and derailment quotients (docs/EQUATIONS.md §6, Wickens §1.6).
 
 use railfmu::contact::derailment::{FlangeSpring, nadal_check, nadal_limit, prudhomme_limit};
 use railfmu::contact::geometry::WheelsetGeometry;
@@ -48,7 +48,7 @@ fn nadal_limit_of_s1002_flange_contact_from_the_contact_search() {
 
 #[test]
 fn prudhomme_and_flange_spring() {
-    // Prud'homme: H = 10 kN + W/3 (THEORY §6); a 100 kN axle: 43.3 kN.
+    // Prud'homme: H = 10 kN + W/3 (docs/EQUATIONS.md §6); a 100 kN axle: 43.3 kN.
     assert!((prudhomme_limit(100e3) - (10e3 + 100e3 / 3.0)).abs() < 1e-9);
     assert_eq!(prudhomme_limit(0.0), 10e3);
     let s = FlangeSpring { clearance: 0.007, stiffness: 20e6 };

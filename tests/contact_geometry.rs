@@ -52,7 +52,7 @@ fn cone_on_edges(lam: f64, r0: f64, e: f64, y: f64) -> (f64, f64, f64) {
 #[test]
 fn coned_wheel_on_flat_rail_matches_the_exact_and_textbook_solution() {
     // Source: Wickens §2.3 eqs 2.3.14 and 2.3.18–19 (coned wheels: tan δ = λ);
-    // THEORY §1: φ ≈ φ_y·y, φ_y = δ0/(l − r0δ0). The classical Δr = 2λy holds
+    // docs/EQUATIONS.md §1: φ ≈ φ_y·y, φ_y = δ0/(l − r0δ0). The classical Δr = 2λy holds
     // exactly for the displacement of the wheels relative to the contact points,
     // Δr = λ·(shift of both contact points along the axles); because the
     // wheelset rolls about the instantaneous centre of Fig 2.6, that shift is
@@ -166,7 +166,7 @@ fn symmetric_pairs_give_antisymmetric_contact_functions() {
 #[test]
 fn s1002_on_uic60_jumps_to_the_flange_near_6_to_7_mm() {
     // Expected for new S1002 on UIC60 1:40, gauge 1435, back-to-back 1360:
-    // flangeway clearance of about 6–7 mm (THEORY §6, Wickens §1.2: ±7–10 mm
+    // flangeway clearance of about 6–7 mm (docs/EQUATIONS.md §6, Wickens §1.2: ±7–10 mm
     // typical) with a flange contact angle near the S1002 flange's 70°
     // (EN 13715 flange flank), and tread conicity 0.15–0.25 at 3 mm.
     let t = ContactTable::build(&s1002_uic60(), &TableOptions::default()).unwrap();

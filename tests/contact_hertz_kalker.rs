@@ -221,7 +221,7 @@ fn c33_column_approaches_the_strip_limit_as_the_ellipse_narrows() {
 
 #[test]
 fn creep_coefficients_follow_theory_section_1() {
-    // THEORY §1: f11 = G·a·b·C11, f22 = G·a·b·C22, f23 = G·(ab)^1.5·C23, f33 = G·(ab)²·C33.
+    // docs/EQUATIONS.md §1: f11 = G·a·b·C11, f22 = G·a·b·C22, f23 = G·(ab)^1.5·C23, f33 = G·(ab)²·C33.
     let (a, b, g) = (6e-3, 4e-3, 82e9);
     let p = ContactPatch::new(a, b, g, 0.28).unwrap();
     let c = p.coefficients;

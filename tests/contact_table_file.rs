@@ -1,6 +1,6 @@
 //! Contact tables as files (`contact::table_file`): bit-identical round
 //! trips on the benchmark and the worn profile pairs, a partner's coned-wheel
-//! table against the closed forms of THEORY §1, every refusal of the reader
+//! table against the closed forms of docs/EQUATIONS.md §1, every refusal of the reader
 //! with the line, column and limit it names, both fingerprints against the
 //! documented SHA-256 computed here with sha2, a stated fingerprint refusing
 //! any number changed by one ulp, and `railfmu geometry --table-out` against
@@ -191,7 +191,7 @@ fn one_point_table_round_trips_and_repeats_the_rigid_point() {
 // ---------------------------------------------------------------------------
 // A partner's table of a coned wheel
 
-/// Coned wheelset of THEORY §1: r = r0 ± λy, δ = δ0 ± εy/l with δ0 = λ and
+/// Coned wheelset of docs/EQUATIONS.md §1: r = r0 ± λy, δ = δ0 ± εy/l with δ0 = λ and
 /// ε = λ/(1 − r0λ/l) (eq 2.3.26), roll φ = φ_y·y with φ_y = δ0/(l − r0δ0),
 /// on rails of crown radius 0.3 m.
 struct Cone {
@@ -250,7 +250,7 @@ fn partner_coned_table_evaluates_to_the_closed_forms_between_nodes() {
         close(r.delta_right, dr, "delta_right");
         close(r.roll, phi, "roll");
         // Derived columns: δ_wheel = δ ∓ φ, axle positions ±l, z from the
-        // mean radius (constant for a cone: zero), the slopes of THEORY §1.
+        // mean radius (constant for a cone: zero), the slopes of docs/EQUATIONS.md §1.
         close(r.delta_wheel_left, dl - phi, "delta_wheel_left");
         close(r.delta_wheel_right, dr + phi, "delta_wheel_right");
         close(r.axle_y_left, cone.l, "axle_y_left");

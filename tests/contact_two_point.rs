@@ -77,7 +77,7 @@ fn table_gaps_close_at_the_jump_at_the_rate_the_contact_angles_give() {
     }
 }
 
-/// The model shares the load (THEORY §6, Hertz): through the two-point band
+/// The model shares the load (docs/EQUATIONS.md §6, Hertz): through the two-point band
 /// the flange side's share of Q rises monotonically and continuously from 0
 /// to 1 and the two points' vertical loads add up to Q (the normal force is
 /// their sum at each point's contact angle) (scanned up to 0.1 mm

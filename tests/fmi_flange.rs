@@ -7,8 +7,8 @@
 //! The independent check: with the linearised (coned) geometry of
 //! `ContactSpec::coned` a wheel is in flange contact exactly when its
 //! lateral displacement towards its own rail exceeds the flangeway
-//! clearance, σ·(y − y0) > flange_clearance (σ = +1 left, −1 right; THEORY
-//! §6, the flange spring). The contact angle output carries the same
+//! clearance, σ·(y − y0) > flange_clearance (σ = +1 left, −1 right;
+//! docs/EQUATIONS.md §6, the flange spring). The contact angle output carries the same
 //! displacement, δ = δ0 + σ·ε·(y − y0)/l, so σ·(y − y0) = (δ − δ0)·l/ε: the
 //! flag of every wheel can be checked against its own δ output, and the
 //! leading wheelset's (which sees the `track.y0` input without delay)

@@ -1,6 +1,6 @@
 //! The free response of the three-axle vehicle decays at the rate and
 //! frequency of its least-damped eigenvalue (an independent check of the
-//! time integration against the eigen-analysis; both come from THEORY §3–4,
+//! time integration against the eigen-analysis; both come from docs/EQUATIONS.md §3–4,
 //! whose matrices reproduce Wickens Table 7.2).
 
 use railfmu::dynamics::{LinearModel, eigen};
@@ -56,7 +56,7 @@ fn free_response_follows_least_damped_eigenvalue() {
 }
 
 /// The unrestrained wheelset oscillates at the kinematic (Klingel) frequency
-/// V·sqrt(λ/(l r0)) at low speed (THEORY §5; Wickens §1.4).
+/// V·sqrt(λ/(l r0)) at low speed (docs/EQUATIONS.md §5; Wickens §1.4).
 #[test]
 fn free_wheelset_has_kinematic_frequency() {
     let mut desc = vehicle::load("wickens-wheelset").unwrap();

@@ -1,6 +1,6 @@
 //! The hunting branch search (`dynamics::hunting::search`, `railfmu
 //! hunting`): the three-axle vehicle of Wickens (2003) §7.5 with h1 = 3 m
-//! (THEORY §6–7, `examples/vehicles/three-axle-nonlinear.toml`: coned
+//! (docs/EQUATIONS.md §6–7, `examples/vehicles/three-axle-nonlinear.toml`: coned
 //! wheels, a flange spring beyond 7 mm, Shen–Hedrick–Elkins creep at
 //! μ = 0.3), and a two-bogie car built for these tests
 //! (`tests/vehicles/two-bogie-car.toml`) on which a kick of the leading
@@ -115,7 +115,7 @@ fn holds_either_side(m: &NonlinearModel, d: &Diagram, margin: f64, hold: f64) ->
 fn three_axle_limit_cycle_is_subcritical_and_flange_bounded() {
     let (d, asm) = three_axle(None);
     let (vb, fb) = linear_bifurcation(&asm);
-    // THEORY §7: V_B = 166.7 m/s for h1 = 3 m with this model (book 168.4).
+    // docs/EQUATIONS.md §7: V_B = 166.7 m/s for h1 = 3 m with this model (book 168.4).
     assert!((vb - 166.7).abs() < 0.5, "V_B {vb}");
     let m = model(&d, &asm);
     let mut o = Options::new(120.0, 180.0, vec![0.0035, 0.007]);

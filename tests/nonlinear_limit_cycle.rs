@@ -1,5 +1,5 @@
 //! The hunting limit cycle of the three-axle vehicle above its linear
-//! bifurcation speed. Source: Wickens (2003) §7.5, Fig 7.12 and THEORY §6–7:
+//! bifurcation speed. Source: Wickens (2003) §7.5, Fig 7.12 and docs/EQUATIONS.md §6–7:
 //! with h1 = 3 m the steering mode crosses at V_B ≈ 166.7 m/s (book 168.4);
 //! above it the oscillation grows until bounded by the nonlinearity — the
 //! book shows about 5 mm at 178 m/s and 7.46 Hz.

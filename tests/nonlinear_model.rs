@@ -1,7 +1,7 @@
 //! Physics tests of the nonlinear vehicle model (`railfmu::dynamics::nonlinear`).
-//! Sources are given per test: THEORY.md §2–6 (Wickens 2003 §2.3, §3.5, §7.5–7.6),
-//! Kalker's linear theory and the Shen–Hedrick–Elkins saturation (THEORY §6),
-//! Redtenbacher's rolling line (THEORY §5).
+//! Sources are given per test: docs/EQUATIONS.md §2–6 (Wickens 2003 §2.3, §3.5, §7.5–7.6),
+//! Kalker's linear theory and the Shen–Hedrick–Elkins saturation (docs/EQUATIONS.md §6),
+//! Redtenbacher's rolling line (docs/EQUATIONS.md §5).
 
 #[path = "data_common/mod.rs"]
 mod data_common;
@@ -82,7 +82,7 @@ fn three_axle_soft() -> Description {
     desc
 }
 
-/// Test 1a. Source: THEORY §3–4 (the linear equations reproduce Wickens
+/// Test 1a. Source: docs/EQUATIONS.md §3–4 (the linear equations reproduce Wickens
 /// Table 7.2). With linear creep and the linearised geometry the model's
 /// Jacobian at rest equals `LinearModel::state_matrix` augmented by the
 /// spin states: those decouple at rest (equal radii: spin creep gives equal
@@ -168,7 +168,7 @@ fn pushed_wheelset(push: f64) -> (Description, f64) {
     (desc, push / k)
 }
 
-/// Test 2. Source: THEORY §6 (creep forces saturate at μN;
+/// Test 2. Source: docs/EQUATIONS.md §6 (creep forces saturate at μN;
 /// Shen–Hedrick–Elkins: F = μN for u ≥ 3). At μ = 0.05 a lateral push of
 /// 20 kN exceeds the adhesion 2μN ≈ 5 kN: the wheelset slides, both
 /// contacts at utilisation 1, lateral creep force at μN, and it accelerates
@@ -215,8 +215,8 @@ fn saturation_wheelset_slides_when_push_exceeds_adhesion() {
     assert!(x[n].abs() < 0.1 && o.left.utilisation < 0.8);
 }
 
-/// Test 3. Source: THEORY §6 spin equation Iy·Ω̇ = −Σ r_j Fx_j + T with
-/// Kalker's linear law Fx = −f11 ξx (THEORY §2): the steady spin deviation
+/// Test 3. Source: docs/EQUATIONS.md §6 spin equation Iy·Ω̇ = −Σ r_j Fx_j + T with
+/// Kalker's linear law Fx = −f11 ξx (docs/EQUATIONS.md §2): the steady spin deviation
 /// is s = T·V/(2 f11 r0²) (creepage ξx = −T/(2 f11 r0)), reached with the
 /// time constant Iy·V/(2 f11 r0²), from the initial acceleration T/Iy. With
 /// Shen–Hedrick–Elkins the steady creepage solves 2 r0 Fx(ξx) = T (Fx from
@@ -304,7 +304,7 @@ fn linear_curving_start(asm: &Assembly, m: &NonlinearModel, kappa: f64, cant: f6
     (x, ws, c.q)
 }
 
-/// Test 4. Source: THEORY §5 and `dynamics::curving` (Wickens §6.4–6.5):
+/// Test 4. Source: docs/EQUATIONS.md §5 and `dynamics::curving` (Wickens §6.4–6.5):
 /// steady curving in R = 225 m at 15 m/s with zero cant deficiency. With
 /// linear creep and the linearised geometry the nonlinear equilibrium
 /// equals the linear steady state (small creepages), and a free wheelset
@@ -342,7 +342,7 @@ fn steady_curving_matches_linear_and_redtenbacher() {
     }
 }
 
-/// Test 5. Source: THEORY §6 and contact::table (Wickens §2.3): the S1002
+/// Test 5. Source: docs/EQUATIONS.md §6 and contact::table (Wickens §2.3): the S1002
 /// wheel on UIC60 rail (Manchester benchmark files, gauge 1.435 m,
 /// back-to-back 1.360 m, r = 0.46 m, the rail file already inclined 1:40)
 /// has its flange contact jump near 6.25 mm, where δ rises to ≈ 70°. A
@@ -421,7 +421,7 @@ fn s1002_uic60_table_flange_contact() {
     assert!(m.validity(&x, &inp).is_err());
 }
 
-/// Test 5b (smoke). Source: THEORY §6. The three-axle vehicle on the
+/// Test 5b (smoke). Source: docs/EQUATIONS.md §6. The three-axle vehicle on the
 /// S1002/UIC60 table with Polach creep runs a 1 s free response
 /// from a 3 mm offset at 30 m/s without integration failure, staying valid,
 /// and the oscillation is damped at this low speed.

@@ -54,7 +54,7 @@ fn free_response(desc: vehicle::Description, v: f64, y_start: f64, skip: f64, st
 /// against an independent quantity: the growth rate and frequency of the
 /// simulated free response at that speed (peaks and zero crossings of
 /// wheelset 1 from 2 to 10 s, after the faster modes have died out; see
-/// tests/fit_common), below V_B = 48.65 m/s (decaying, THEORY §7) and above
+/// tests/fit_common), below V_B = 48.65 m/s (decaying, docs/EQUATIONS.md §7) and above
 /// it (growing). Tolerances 1e-4 of the rate and 1e-6 of the frequency, ten
 /// times what the fit resolves (measured: 7.5e-6 and 7e-8 at 45 m/s, where
 /// the next mode, 2 s after the release, still adds a trace; 1.4e-7 and
@@ -184,7 +184,7 @@ damping = 5e3
 /// steady-curving solution (solved directly from the stiffness matrix), and
 /// the per-wheel creep-force outputs are right wheel by wheel:
 /// - each equals `curving`'s for that wheel (one function serves both);
-/// - Fy_L − Fy_R = 2·f23·δ0/r0, by hand from THEORY §2 (the spin of the two
+/// - Fy_L − Fy_R = 2·f23·δ0/r0, by hand from docs/EQUATIONS.md §2 (the spin of the two
 ///   contact angles δ0 ± εy/l differs by 2δ0/r0 whatever y is), and
 ///   Fx_L = −Fx_R (0 on independently rotating wheels);
 /// - the whole vehicle's lateral balance, independent of the suspension

@@ -31,7 +31,7 @@ fn run(desc: Description, v: f64, y_start: f64, steps: usize) -> (Simulation, Ve
 }
 
 /// With linear creep and coned geometry the nonlinear simulation follows the
-/// linear one for small motions (the nonlinear model reduces to THEORY §3).
+/// linear one for small motions (the nonlinear model reduces to docs/EQUATIONS.md §3).
 #[test]
 fn small_motion_matches_the_linear_simulation() {
     let (_, nl) = run(nonlinear("linear"), 30.0, 0.5e-3, 2000);

@@ -82,7 +82,7 @@ fn cycle(m: &NonlinearModel, inp: &Inputs, (i, start): (usize, f64), t_end: f64,
 
 /// The three-axle vehicle with h1 = 3 m on the coned wheel with a 7 mm
 /// flange clearance and a 20 MN/m flange spring, linear (Kalker) creep, at
-/// 178 m/s: above its linear bifurcation speed (≈ 166.7 m/s, THEORY §7) the
+/// 178 m/s: above its linear bifurcation speed (≈ 166.7 m/s, docs/EQUATIONS.md §7) the
 /// steering mode grows into a flange-bounded limit cycle of about 6.9 mm at
 /// 7.7 Hz (tests/nonlinear_limit_cycle.rs).
 #[test]

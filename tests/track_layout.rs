@@ -1,6 +1,6 @@
 //! Track layout: curvature and cant along transitions and curves, continuity,
 //! reverse curves, the centreline's offset against closed forms, balance
-//! speed and cant deficiency (THEORY §5), the book's curve entry (Wickens §7.6).
+//! speed and cant deficiency (docs/EQUATIONS.md §5), the book's curve entry (Wickens §7.6).
 
 use railfmu::track::{CantShape, G, Layout, Section, Track, TrackError, TransitionShape, balance_cant, balance_speed};
 
@@ -241,7 +241,7 @@ fn before_the_start_and_beyond_the_end() {
 
 #[test]
 fn balance_speed_and_cant_deficiency_follow_theory_section_5() {
-    // THEORY §5: cant deficiency acceleration V²/R0 − g·φ0, g = 9.81.
+    // docs/EQUATIONS.md §5: cant deficiency acceleration V²/R0 − g·φ0, g = 9.81.
     assert_eq!(G, 9.81);
     let track = Track::from_sections(&[
         Section::tangent(10.0),

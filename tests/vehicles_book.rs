@@ -61,7 +61,7 @@ fn destabilising(m: &LinearModel, vmax: f64) -> Vec<stability::Bifurcation> {
 
 /// Wickens (2003) Table 8.2: the 30 eigenvalues at V = 10 m/s of the
 /// self-steered articulated three-axle vehicle of Table 8.1 (cy1 = 50 kNs/m,
-/// THEORY §7), and the nine wheels-fixed body modes.
+/// docs/EQUATIONS.md §7), and the nine wheels-fixed body modes.
 #[test]
 fn articulated_3_reproduces_table_8_2() {
     let m = model(&load("wickens-articulated-3", &[]));
@@ -109,7 +109,7 @@ fn articulated_3_reproduces_table_8_2() {
 /// Wickens (2003) §8.4 and Fig 8.10: body instability at V_B1 = 8.5 m/s
 /// (ω = 4.829 rad/s), shear oscillation B at V_B2 = 73.0 m/s (37.36 rad/s),
 /// central-body yaw at V_B3 = 78.9 m/s (42.26 rad/s). An independent model
-/// (THEORY §7) gives 8.48, 72.92, 79.49 m/s.
+/// (docs/EQUATIONS.md §7) gives 8.48, 72.92, 79.49 m/s.
 #[test]
 fn articulated_3_bifurcation_speeds_of_section_8_4() {
     let m = model(&load("wickens-articulated-3", &[]));
@@ -254,7 +254,7 @@ fn articulated_4_steers_perfectly_on_a_curve_eqs_8_2_34_to_39() {
 
 /// Wickens (2003) §8.5: for Fig 8.6(c) with Table 8.3 "all four steering modes
 /// lose stability at bifurcation speeds between 85.5 and 89.5 m/s". Table 8.3
-/// read literally does NOT give that: an independent model (THEORY §7) finds
+/// read literally does NOT give that: an independent model (docs/EQUATIONS.md §7) finds
 /// crossings at 79.7-98.9 m/s and an extra low-speed instability, and so does
 /// this one (checked here against those independent numbers, 1 %).
 #[test]
@@ -272,7 +272,7 @@ fn articulated_4_literal_table_8_3_against_the_independent_model() {
     assert_eq!(stability::unstable_count(&m, 100.0), 8);
 }
 
-/// The reading under which the book's statement holds (THEORY §7: about
+/// The reading under which the book's statement holds (docs/EQUATIONS.md §7: about
 /// 20-25 kNs/m lateral damping on every wheelset gives 86.5-90.2 m/s): with
 /// cy1 = cy2 = 20 kNs/m the vehicle is stable up to 85.5 m/s and all four
 /// steering modes are unstable at 89.5 m/s, the book's range (§8.5).
@@ -304,7 +304,7 @@ fn articulated_4_self_steered_low_speed_roots_of_section_8_5() {
 // ---------------------------------------------------------------------------
 // wickens-two-axle, wickens-bogie-vehicle: rigid trucks at low speed
 
-/// The simplified wheelset equations of §9.2 (eqs 9.2.1-2, THEORY §3): no
+/// The simplified wheelset equations of §9.2 (eqs 9.2.1-2, docs/EQUATIONS.md §3): no
 /// f23, gravitational or gyroscopic terms, and f22 = f11 = f as in §9.3.
 const SIMPLIFIED: [(&str, f64); 4] = [("f23", 0.0), ("delta0", 0.0), ("epsilon", 0.0), ("Iy", 0.0)];
 
@@ -327,7 +327,7 @@ fn rigid_truck_frequency(v: f64, lambda: f64, l: f64, r0: f64, h: f64, f11: f64,
 /// truck: at V = 1 m/s its kinematic oscillation has Klingel's frequency
 /// within 1 % (with f22 = f11 as the formula assumes, and with the book's
 /// unequal f11, f22 against the generalised formula), for the full wheelset
-/// equations of THEORY §3.
+/// equations of docs/EQUATIONS.md §3.
 #[test]
 fn two_axle_rigid_kinematic_frequency_is_klingels() {
     for equal_creep in [true, false] {
@@ -779,7 +779,7 @@ fn three_axle(settings: &[(&str, f64)]) -> LinearModel {
 }
 
 /// Table 7.2 (Wickens 2003, three-axle vehicle of Table 7.1 with kt = kyd =
-/// 0.1 MN/m at V = 10 m/s, λ = 0.1143 as fitted, THEORY §7) as printed.
+/// 0.1 MN/m at V = 10 m/s, λ = 0.1143 as fitted, docs/EQUATIONS.md §7) as printed.
 const TABLE_7_2: [Printed; 13] = [
     ("-1290", ""),
     ("-1395", ""),
@@ -815,7 +815,7 @@ fn nearest_with(base: &[(&str, f64)], param: (&str, f64), v: f64, target: Comple
 /// - −1377 ± 6.066i: the imaginary part of a nearly coalescent pair among
 ///   the wheelsets' yaw subsidences: f11 = 8.83 ± 0.005 MN moves it from 6.58
 ///   to 5.56 (the model gives 6.108; I and f22 move it as much);
-/// - −2.500: λ = 0.1143 ± 0.00005 (fitted, THEORY §7) moves it −2.4999 to
+/// - −2.500: λ = 0.1143 ± 0.00005 (fitted, docs/EQUATIONS.md §7) moves it −2.4999 to
 ///   −2.5024 (model −2.5011);
 /// - −0.7354 (the real part of the steering pair): f11 moves it −0.73610 to
 ///   −0.73522 (model −0.73566).
@@ -859,14 +859,14 @@ fn three_axle_reproduces_table_7_2_to_the_printed_digits() {
 
 /// Wickens (2003) §7.5, Table 7.3: the vehicle of Table 7.1 with h1 = 3 m.
 /// The book puts V_B at 168.4 m/s; this model (and the independent one of
-/// THEORY §7) at 166.63 m/s, pinned here to ±0.1 m/s (a regression value,
+/// docs/EQUATIONS.md §7) at 166.63 m/s, pinned here to ±0.1 m/s (a regression value,
 /// next to the book's: 1 % apart). The gap is the gyroscopic couple
 /// Iy·(V/r0)·φ_y·ẏ, the one term that grows with V: V_B moves by about
 /// 0.16 m/s per kg·m² of Iy (140.4 m/s without it), and a coefficient 4 %
 /// larger (Iy = 260 kg·m²; φ_y = δ0/l instead of δ0/(l − r0·δ0) is 3.1 %)
 /// puts V_B at 168.2 m/s. That is also why Table 7.3 cannot be matched to
 /// its printed digits at V = 168.4 m/s: its roots there belong to the
-/// book's slightly different couple. Checked one-to-one (THEORY reads
+/// book's slightly different couple. Checked one-to-one (reading
 /// "−79.52 ± 47.50i" as −79.52 and ±47.50i) within 2.5e-3 of |λ| (measured
 /// 2.46e-3: the steering pair, 0.11 + 47.48i at 168.4 m/s, whose real part
 /// the book's 0 is the gap). With Iy = 260 kg·m² the large roots come closer

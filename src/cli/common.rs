@@ -16,7 +16,7 @@ pub struct VehicleArgs {
     /// Run the vehicle in reverse (Wickens §9.2).
     #[arg(long)]
     pub reverse: bool,
-    /// Use the nonlinear model (THEORY §6); without `[contact]` in the
+    /// Use the nonlinear model (Wickens §2.3, §3.5, §7.5–7.6); without `[contact]` in the
     /// vehicle: the wheelsets' coned geometry with a flange spring and the
     /// default creep law.
     #[arg(long)]

@@ -2,7 +2,7 @@
 //!
 //! The contact is given by its Hertz semi-axes `--a` (rolling direction)
 //! and `--b` (lateral), normal force and creepages; Kalker's coefficients
-//! are looked up for a/b and ν. Forces follow THEORY §2's sign convention
+//! are looked up for a/b and ν. Forces follow docs/EQUATIONS.md §2's sign convention
 //! (they act on the wheel and oppose the creepages).
 
 use super::CliResult;

@@ -92,7 +92,7 @@ fn check_amplitude(table: &ContactTable, amplitude: f64) -> Result<(), ConicityE
     }
 }
 
-/// Parameters of the linear wheelset model (Wickens §2.3, THEORY §1).
+/// Parameters of the linear wheelset model (Wickens §2.3, docs/EQUATIONS.md §1).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct LinearParameters {
     /// Central rolling radius r0 (mean of both wheels at y = 0), m.

@@ -1,4 +1,4 @@
-//! Flange contact and derailment quotients (Wickens §1.6, THEORY §6).
+//! Flange contact and derailment quotients (Wickens §1.6, docs/EQUATIONS.md §6).
 //!
 //! * Nadal's limit of the ratio of lateral to vertical wheel force for flange
 //!   climbing, from the *actual* contact angle of the contact search and μ:

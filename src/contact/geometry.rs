@@ -15,7 +15,7 @@
 //!
 //! Conventions: track axes (see [`crate::contact::setup`]); the roll angle
 //! `φ` is positive when the left (+y) wheel rises, so that for a coned
-//! wheelset `φ ≈ +φ_y·y`, `φ_y = δ0/(l − r0δ0)` (THEORY §1); `z` is the
+//! wheelset `φ ≈ +φ_y·y`, `φ_y = δ0/(l − r0δ0)` (docs/EQUATIONS.md §1); `z` is the
 //! axle centre's vertical position, down positive. The contact angle δ of a
 //! wheel is the angle of the contact tangent to the track plane, positive
 //! when the normal force pushes the wheelset towards the track centre

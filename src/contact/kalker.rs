@@ -1,5 +1,5 @@
 //! Kalker's linear creep coefficients C11, C22, C23, C33 and the creep
-//! coefficients f11, f22, f23, f33 (THEORY §1).
+//! coefficients f11, f22, f23, f33 (docs/EQUATIONS.md §1).
 //!
 //! Source of the numbers: J.J. Kalker, *Three-dimensional elastic bodies in
 //! rolling contact*, Kluwer 1990, Table E.3 (the same values as Kalker's

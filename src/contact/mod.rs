@@ -23,7 +23,7 @@
 //! results the tests compare with, and the origin of the test profiles are
 //! listed in `docs/CONTACT.md`.
 //!
-//! Conventions (THEORY §1–2): track axes with `y` lateral, positive to the
+//! Conventions (docs/EQUATIONS.md §1–2): track axes with `y` lateral, positive to the
 //! left, and `z` down; the left wheel is at `+y`. The roll angle is positive
 //! when the left wheel rises (so `φ ≈ +φ_y·y` for a coned wheelset); contact
 //! angles are positive towards flange contact on each wheel; creep forces act
@@ -55,7 +55,7 @@
 //! let e_star = hertz::contact_modulus_from_shear(82e9, 0.28);
 //! let patch_l = s.row.hertz_left.load(50e3, e_star);
 //! let patch = ContactPatch::new(patch_l.a, patch_l.b, 82e9, 0.28)?;
-//! // … and the creep forces for the creepages of THEORY §2.
+//! // … and the creep forces for the creepages of docs/EQUATIONS.md §2.
 //! let spin = -delta_left / r_left; // ω = ψ̇/V − δ/r on the left wheel, ψ̇ = 0
 //! let f = law.forces(&patch, &CreepInput { xi_x: -1e-3, xi_y: 5e-4, spin,
 //!     normal_force: 50e3, mu: 0.3, speed: 30.0 });

@@ -1,10 +1,10 @@
-//! Linear steady curving (Wickens §6.4–6.5, THEORY §5): the equilibrium of
+//! Linear steady curving (Wickens §6.4–6.5, docs/EQUATIONS.md §5): the equilibrium of
 //! the linear vehicle on a curve of constant curvature and cant.
 //!
 //! Coordinates are measured from the local track centreline and tangent, so
 //! a wheelset that is radial has ψ = 0 and its angle of attack is −ψ; the
 //! pure-rolling (Redtenbacher) position of a free wheelset is
-//! `y = −r0·l·κ/λ` (outwards, THEORY §5).
+//! `y = −r0·l·κ/λ` (outwards, docs/EQUATIONS.md §5).
 
 use super::linear::{GRAVITY, LinearModel, Side, WheelsetMotion, linear_wheel_creep};
 use crate::vehicle::Assembly;
@@ -101,7 +101,7 @@ mod tests {
 
     /// A single wheelset with no restraint, no gravitational/spin terms and no
     /// cant deficiency rolls on the curve at Redtenbacher's rolling line
-    /// y = −r0·l·κ/λ, radially, without creep (THEORY §5, Wickens Fig 1.2).
+    /// y = −r0·l·κ/λ, radially, without creep (docs/EQUATIONS.md §5, Wickens Fig 1.2).
     #[test]
     fn free_wheelset_takes_the_rolling_line() {
         let mut d = vehicle::load("wickens-wheelset").unwrap();

@@ -1,4 +1,4 @@
-//! Eigenvalues of the linear vehicle (THEORY §4, stability).
+//! Eigenvalues of the linear vehicle (docs/EQUATIONS.md §4, stability).
 
 use super::linear::LinearModel;
 use nalgebra::{Complex, DMatrix};

@@ -1,4 +1,4 @@
-//! The linear equations of motion of THEORY §3–4:
+//! The linear equations of motion of docs/EQUATIONS.md §3–4:
 //!
 //! ```text
 //! A·q̈ + (B/V + D + G·V)·q̇ + (C_creep + C_grav + E)·q = Q(t)
@@ -11,7 +11,7 @@
 //! (f23 = 0) this is §9.2's rule that the creep stiffness terms change sign;
 //! with f23 ≠ 0 it keeps a fore-aft symmetric vehicle equally stable both
 //! ways. The forcing Q comes from the track: lateral alignment
-//! y0 under each wheelset, curvature κ and cant φ0 (THEORY §5).
+//! y0 under each wheelset, curvature κ and cant φ0 (docs/EQUATIONS.md §5).
 
 use crate::vehicle::{Assembly, Wheelset};
 use nalgebra::{DMatrix, DVector};
@@ -312,7 +312,7 @@ impl Side {
     }
 }
 
-/// What a wheelset's linear creepages depend on (THEORY §2), in the
+/// What a wheelset's linear creepages depend on (docs/EQUATIONS.md §2), in the
 /// vehicle's own axes, measured from the local track centreline and tangent.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct WheelsetMotion {
@@ -353,7 +353,7 @@ pub struct WheelCreep {
 
 /// The creepages and linear creep forces of one wheel of wheelset `w`
 /// running at `speed` (m/s, > 0) with `direction` +1 (forward) or −1
-/// (reverse): Kalker's linear laws of THEORY §2 with the curve terms, the
+/// (reverse): Kalker's linear laws of docs/EQUATIONS.md §2 with the curve terms, the
 /// forces whose sums over the two wheels are the creep terms of
 /// [`LinearModel`] (every creep entry of its matrices is such a sum).
 ///
@@ -367,12 +367,12 @@ pub struct WheelCreep {
 /// ```
 ///
 /// The spin term keeps the whole contact angle δσ, δ0 included, as
-/// THEORY §2 writes it (ω = ψ̇/V ∓ δj/rj): a coned wheel rolling centrally
+/// docs/EQUATIONS.md §2 writes it (ω = ψ̇/V ∓ δj/rj): a coned wheel rolling centrally
 /// turns about its contact normal at ∓V·sin δ0/r0, so each wheel carries a
 /// lateral spin force ±f23·δ0/r0 towards its field side (about 2 kN on the
 /// book's wheelset), which offsets part of its normal force's lateral
 /// component N·sin δ0. The two cancel only in the wheelset's sum, which is
-/// why the equations of motion (THEORY §3) show just the spin stiffness
+/// why the equations of motion (docs/EQUATIONS.md §3) show just the spin stiffness
 /// −2·f23·ε/(l·r0). A per-wheel force without δ0 would be that of a wheel
 /// with no central contact angle, not of the wheel modelled. The spin term
 /// divides by r0, not r0 ± λy: the equations of motion keep the first order
@@ -435,7 +435,7 @@ mod tests {
         let m = LinearModel::new(&asm);
         assert_eq!(m.n, 9);
         assert!((&m.susp_stiffness - m.susp_stiffness.transpose()).amax() == 0.0);
-        // THEORY §3: B[y,y] = 2 f22, B[ψ,ψ] = 2 f11 l², C[ψ,y] = 2 f11 l λ / r0.
+        // docs/EQUATIONS.md §3: B[y,y] = 2 f22, B[ψ,ψ] = 2 f11 l², C[ψ,y] = 2 f11 l λ / r0.
         let (y, p) = (0, 1);
         assert_eq!(m.creep_damping[(y, y)], 2.0 * 8.06e6);
         assert!((m.creep_damping[(p, p)] - 2.0 * 8.83e6 * 0.7452f64.powi(2)).abs() < 1e-6);
@@ -468,7 +468,7 @@ mod tests {
         }
     }
 
-    /// THEORY §2 by hand for r0 = 0.5 m, l = 0.75 m, λ = 0.2, δ0 = 0.1,
+    /// docs/EQUATIONS.md §2 by hand for r0 = 0.5 m, l = 0.75 m, λ = 0.2, δ0 = 0.1,
     /// ε = 2, f11 = 10 MN, f22 = 8 MN, f23 = 20 kN·m at V = 25 m/s, κ = 1/500
     /// and y = 2 mm, ψ = 1 mrad, ẏ = 0.05 m/s, ψ̇ = 0.02 rad/s:
     /// lψ̇/V = 0.0006, λy/r0 = 0.0008, lκ = 0.0015, ẏ/V = 0.002, ψ̇/V = 0.0008,
@@ -509,7 +509,7 @@ mod tests {
     }
 
     /// The two wheels' creep forces add up to the creep terms of the
-    /// assembled matrices (built entry by entry from THEORY §3, not from the
+    /// assembled matrices (built entry by entry from docs/EQUATIONS.md §3, not from the
     /// per-wheel function): lateral Fy_L + Fy_R and yaw Σ(−σ·l·Fx + Mz) equal
     /// −(B/V)·q̇ − C_creep·q + κ·kappa_creep + y0_creep·y0 on every
     /// wheelset's rows, forward and in reverse, for the three-axle vehicle and
@@ -611,7 +611,7 @@ stiffness = 3e5
             }
         }
     }
-    /// The nonlinear model (THEORY §6: the creepages from the kinematics of
+    /// The nonlinear model (docs/EQUATIONS.md §6: the creepages from the kinematics of
     /// the spinning wheelset, with sin δ of each wheel's contact angle in the
     /// spin), with the coned geometry and the linear creep law, gives each
     /// wheel the same creep forces for a small motion: an independent

@@ -1,4 +1,4 @@
-//! Low-speed analysis (Wickens §6.4, §9.2, THEORY §4): at low speed the
+//! Low-speed analysis (Wickens §6.4, §9.2, docs/EQUATIONS.md §4): at low speed the
 //! wheelset and body eigenvalues separate. The bodies follow the wheelsets
 //! quasi-statically, so the wheelset coordinates r obey
 //!

@@ -294,7 +294,7 @@ mod tests {
     }
 
     /// Wickens §7.4: the steering oscillation A of the Table 7.1 vehicle with
-    /// kt = kyd = 0.1 MN/m loses stability at V_B = 48.7 m/s (THEORY §7: 48.65).
+    /// kt = kyd = 0.1 MN/m loses stability at V_B = 48.7 m/s (docs/EQUATIONS.md §7: 48.65).
     #[test]
     fn three_axle_bifurcation_speed() {
         let b = critical_speeds(&three_axle(&[("kt", 0.1e6), ("kyd", 0.1e6)]), 100.0);

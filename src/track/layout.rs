@@ -323,7 +323,7 @@ impl CurveInfo {
         1.0 / self.radius
     }
 
-    /// Cant deficiency acceleration at `speed` m/s, m/s² (THEORY §5:
+    /// Cant deficiency acceleration at `speed` m/s, m/s² (docs/EQUATIONS.md §5:
     /// V²/R0 − g·φ0), taken in the sense of the curve: positive when the cant
     /// is too small for the speed (deficiency), negative when it is too large
     /// (excess), for left and right curves alike. The signed lateral
@@ -351,7 +351,7 @@ pub fn balance_speed(radius: f64, cant: f64) -> Option<f64> {
 }
 
 /// Cant (rad) that balances `speed` m/s on a curve of `radius` m, that is
-/// zero cant deficiency: φ0 = V²/(g·R), signed as the radius (THEORY §5 uses
+/// zero cant deficiency: φ0 = V²/(g·R), signed as the radius (docs/EQUATIONS.md §5 uses
 /// the small-angle form V²/R0 − g·φ0, and so does this). For the book's curve
 /// entry (Wickens §7.6: 15 m/s on 225 m) it is 0.10194 rad.
 pub fn balance_cant(speed: f64, radius: f64) -> f64 {

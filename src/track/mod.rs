@@ -1,5 +1,5 @@
 //! Track geometry as functions of the distance s along the track: curvature,
-//! cant and the lateral irregularity of the centreline (THEORY §5).
+//! cant and the lateral irregularity of the centreline (docs/EQUATIONS.md §5).
 //!
 //! This layer knows nothing of vehicles, dynamics or FMI; the dynamics layer
 //! asks it, in its right-hand side, for the track under each wheelset with
@@ -75,7 +75,7 @@ pub use layout::{CantShape, CurveInfo, Layout, Section, TransitionShape, balance
 pub use spectrum::{Spectrum, SpectrumName};
 
 /// Gravitational acceleration used for cant deficiency and balance speed, m/s²
-/// (THEORY §5).
+/// (docs/EQUATIONS.md §5).
 pub const G: f64 = 9.81;
 
 /// The track at one distance: what the right-hand side needs.

@@ -71,7 +71,7 @@ pub struct Wheelset {
 }
 
 impl Wheelset {
-    /// Roll per unit lateral displacement, φ_y = δ0/(l − r0·δ0) (THEORY §1).
+    /// Roll per unit lateral displacement, φ_y = δ0/(l − r0·δ0) (docs/EQUATIONS.md §1).
     pub fn roll_per_y(&self) -> f64 {
         self.delta0 / (self.l - self.r0 * self.delta0)
     }

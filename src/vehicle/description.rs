@@ -111,7 +111,7 @@ pub struct ParameterSpec {
 }
 
 /// A wheelset: lateral displacement y and yaw ψ as freedoms (roll and
-/// vertical displacement follow from the contact, THEORY §1).
+/// vertical displacement follow from the contact, docs/EQUATIONS.md §1).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WheelsetSpec {
@@ -242,7 +242,7 @@ pub enum ElementKind {
 }
 
 /// A suspension element: one row of the compatibility matrix with a
-/// stiffness and a damping (THEORY §4: E = aᵀ·diag(k)·a, D = aᵀ·diag(c)·a).
+/// stiffness and a damping (docs/EQUATIONS.md §4: E = aᵀ·diag(k)·a, D = aᵀ·diag(c)·a).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ElementSpec {
@@ -322,10 +322,10 @@ pub struct ElementSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ModelKind {
-    /// The linear model of THEORY §3–4.
+    /// The linear model of docs/EQUATIONS.md §3–4.
     #[default]
     Linear,
-    /// The nonlinear model of THEORY §6 (contact functions, saturating creep).
+    /// The nonlinear model of docs/EQUATIONS.md §6 (contact functions, saturating creep).
     Nonlinear,
 }
 

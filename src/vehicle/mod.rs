@@ -1,5 +1,5 @@
 //! Vehicles: the description file, its validation, the built-in vehicles and
-//! the assembly into coordinates and compatibility rows (THEORY §4).
+//! the assembly into coordinates and compatibility rows (docs/EQUATIONS.md §4).
 //!
 //! ```
 //! use railfmu::vehicle;

@@ -32,7 +32,7 @@ def run_example(name, fmu, out, *args):
 
 
 def she_force(f_lin_x, f_lin_y, mu_n):
-    """Shen-Hedrick-Elkins longitudinal force (THEORY §6: F = μN(u − u²/3 + u³/27)
+    """Shen-Hedrick-Elkins longitudinal force (docs/EQUATIONS.md §6: F = μN(u − u²/3 + u³/27)
     for u = |F_lin|/(μN) < 3, else μN, along the linear force)."""
     f_lin = math.hypot(f_lin_x, f_lin_y)
     u = f_lin / mu_n

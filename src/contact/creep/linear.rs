@@ -1,4 +1,4 @@
-//! Kalker's linear creep law (Kalker 1967; Wickens §2.4.4.3, THEORY §2).
+//! Kalker's linear creep law (Kalker 1967; Wickens §2.4.4.3, docs/EQUATIONS.md §2).
 
 use super::{CreepForces, CreepInput};
 use crate::contact::kalker::ContactPatch;

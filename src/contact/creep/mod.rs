@@ -1,7 +1,7 @@
 //! Creep force laws: tangential forces and spin moment of one contact from
 //! its creepages, normal load and friction coefficient.
 //!
-//! Sign convention (THEORY §2): forces act on the wheel and oppose the
+//! Sign convention (docs/EQUATIONS.md §2): forces act on the wheel and oppose the
 //! creepages; the linear law is `Fx = −f11·ξx`, `Fy = −f22·ξy − f23·ω`,
 //! `Mz = f23·ξy − f33·ω`. Every law returns [`CreepForces`] with the
 //! adhesion utilisation `|F|/(μN)`. All laws are plain functions of plain

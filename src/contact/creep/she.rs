@@ -1,6 +1,6 @@
 //! Johnson–Vermeulen saturation applied to Kalker's linear forces, as used by
 //! Shen, Hedrick & Elkins (1983, "A comparison of alternative creep force
-//! models for rail vehicle dynamic analysis", VSD 12 Suppl.) — THEORY §6.
+//! models for rail vehicle dynamic analysis", VSD 12 Suppl.) — docs/EQUATIONS.md §6.
 
 use super::{CreepForces, CreepInput, linear};
 use crate::contact::kalker::ContactPatch;

@@ -1,4 +1,4 @@
-//! Hunting limit cycles and the nonlinear critical speed (THEORY §6–7,
+//! Hunting limit cycles and the nonlinear critical speed (docs/EQUATIONS.md §6–7,
 //! Wickens §4.6–4.8, §7.5): every stable limit-cycle branch of a
 //! [`NonlinearModel`] that the search can reach, each followed down in speed
 //! by natural-parameter continuation in the time domain to where it dies.

@@ -1,4 +1,4 @@
-//! The nonlinear vehicle model of THEORY §6 (Wickens §2.3, §3.5, §7.5–7.6):
+//! The nonlinear vehicle model of docs/EQUATIONS.md §6 (Wickens §2.3, §3.5, §7.5–7.6):
 //! the right-hand side of the equations of motion with real contact
 //! functions, saturating creep laws, flange contact and wheelset spin.
 //!
