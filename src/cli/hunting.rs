@@ -57,8 +57,8 @@ pub struct Args {
     /// Longest run at one speed, s.
     #[arg(long, default_value_t = 30.0)]
     pub max_time: f64,
-    /// Relative tolerance of the integrator (the absolute one is 1e-3 of it,
-    /// in m and rad for the coordinates, scaled by V/r0 for the wheelset spins).
+    /// Relative tolerance of the integrator (the absolute one is 1e-3 of it
+    /// in the coordinates' and rates' units, times V/r0 for the wheelset spins).
     #[arg(long, default_value_t = 1e-6)]
     pub tolerance: f64,
     /// Cross-check by a slow ramp down in speed at this rate, m/s²: it starts
