@@ -306,6 +306,57 @@ fn the_bogie_branch_is_found_when_a_leading_kick_decays() {
     holds_either_side(&m, &diagram, 0.75, 20.0);
 }
 
+/// The continuation overlaps the runs of consecutive speeds (each starts
+/// from the handoff of the one above while that one is confirmed): what a
+/// run starts from is fixed by the runs above it, not by the scheduling, so
+/// one thread and three give the same diagram to the last bit, every run's
+/// end state included; and every run below the top speed of a branch that
+/// lived starts from the state its predecessor handed off (which lies
+/// within that run, after the settling time).
+#[test]
+fn the_diagram_does_not_depend_on_the_thread_count() {
+    let d = vehicle::load(CAR).unwrap();
+    let asm = Assembly::new(&d).unwrap();
+    let m = model(&d, &asm);
+    let mut o = Options::new(68.0, 84.0, vec![0.0035, 0.007]);
+    o.step = 4.0;
+    let on = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| search(&asm, &m, &o))
+    };
+    let (one, three) = (on(1), on(3));
+    assert!(one.branches.iter().any(|b| b.points.len() >= 3), "a branch followed over three speeds");
+    assert_eq!(one, three);
+    let watch = Watch::of(&asm);
+    let mut rerun = 0;
+    for b in &one.branches {
+        for c in b.points.iter().filter(|c| c.outcome == Outcome::Settled) {
+            let h = c.handoff.as_ref().expect("a settled run's periods repeated");
+            assert!(h.time >= o.settle.min_time && h.time <= c.time, "handoff at {} s of {} s", h.time, c.time);
+        }
+        // The run below a living one, repeated on its own from that one's
+        // handoff with `run_at`, is the search's run bit for bit.
+        for pair in b.points.windows(2).filter(|p| p[0].outcome.alive()) {
+            let h = pair[0].continuation();
+            let observed = (0..h.amplitudes.len()).max_by(|&i, &j| h.amplitudes[i].total_cmp(&h.amplitudes[j])).unwrap();
+            let spec = RunSpec {
+                speed: pair[1].speed,
+                mu: o.mu,
+                watch: &watch.index,
+                observed,
+                reference: h.amplitude,
+                centre_stable: linearise::centre_is_stable(&m, pair[1].speed, o.mu),
+                settle: &o.settle,
+                tolerance: o.tolerance,
+            };
+            let mut x = h.state.clone();
+            assert_eq!(hunting::run_at(&m, &spec, &mut x), pair[1], "the run at {} m/s", pair[1].speed);
+            rerun += 1;
+        }
+    }
+    assert!(rerun >= 2, "{rerun} runs repeated");
+}
+
 /// A speed that derails is a result, and the search goes on below it: the
 /// S1002/UIC60 coach with a contact table of only ±8 mm runs beyond it in
 /// the 9 mm flange-climbing cycle at 120 m/s ("derails"), while below

@@ -75,11 +75,12 @@
 //! # Ok(()) }
 //! ```
 
+mod continuation;
 mod patterns;
 mod run;
 
 pub use patterns::{Pattern, PatternKind, Watch, pattern};
-pub use run::{Cycle, Outcome, RunSpec, Settle, Stop, growth_rate_of, run_at};
+pub use run::{Cycle, Handoff, Outcome, RunSpec, Settle, Stop, growth_rate_of, run_at};
 
 use super::integrate::{Dopri5, IntegrationError, Tolerance};
 use super::nonlinear::{Inputs, NonlinearModel, Validity, WheelsetInput, linearise};
@@ -329,57 +330,14 @@ pub fn search(
             merged_at: None,
         })
         .collect();
-    // 1–2. Level by level down the grid: every followed branch's run at one
-    // speed in parallel, then the merging of branches that reached one cycle.
-    // `from[i]`: the state branch i continues from (None: a fresh start).
-    let mut from: Vec<Option<Cycle>> = vec![None; starts.len()];
-    let mut active: Vec<usize> = (0..starts.len()).collect();
-    let mut ended: Vec<(usize, Cycle, f64)> = Vec::new();
-    for &v in &speeds {
-        let runs: Vec<Cycle> = active.par_iter().map(|&i| search.step(i, &starts[i], from[i].as_ref(), v)).collect();
-        let mut next = Vec::new();
-        for (&i, c) in active.iter().zip(runs) {
-            let outcome = c.outcome;
-            branches[i].points.push(c);
-            match outcome {
-                Outcome::Settled | Outcome::Undecided => {
-                    from[i] = branches[i].points.last().cloned();
-                    next.push(i);
-                }
-                Outcome::Decayed => {
-                    // A branch ends here (a fresh start that decays ends its pattern).
-                    if let Some(f) = from[i].take() {
-                        ended.push((i, f, v));
-                    }
-                }
-                // A result: the next speed starts afresh from the pattern.
-                Outcome::Derailed | Outcome::Failed => {
-                    from[i] = None;
-                    next.push(i);
-                }
-            }
-        }
-        // Merge: a living branch whose cycle at this speed is another's (of
-        // a lower index) is that branch from here on.
-        let mut kept: Vec<usize> = Vec::new();
-        for &i in &next {
-            let joins =
-                from[i].as_ref().and_then(|ci| kept.iter().copied().find(|&j| from[j].as_ref().is_some_and(|cj| same_cycle(ci, cj))));
-            match joins {
-                Some(j) => {
-                    branches[i].duplicate_of = Some(j);
-                    branches[i].merged_at = Some(v);
-                }
-                None => kept.push(i),
-            }
-        }
-        active = kept;
-        if active.is_empty() {
-            break;
-        }
-    }
-    for &i in &active {
-        branches[i].alive_at_low = from[i].is_some();
+    // 1–2. Down the grid, every start's runs overlapping (see `continue_down`),
+    // merging decided level by level in the order of the grid.
+    let (followed, ended) = search.continue_down(&starts, &speeds);
+    for (b, f) in branches.iter_mut().zip(followed) {
+        b.points = f.runs;
+        b.duplicate_of = f.duplicate_of;
+        b.merged_at = f.merged_at;
+        b.alive_at_low = f.alive_at_low;
     }
     // 3. The folds, in parallel.
     let folds: Vec<(usize, (f64, f64), Vec<Cycle>)> = ended
@@ -447,17 +405,6 @@ impl Search<'_> {
         };
         let mut x = x.to_vec();
         run_at(self.model, &spec, &mut x)
-    }
-
-    /// Branch `index`'s run at `speed`: from the state it reached at the
-    /// speed above, or afresh from its pattern.
-    fn step(&self, index: usize, p: &Pattern, from: Option<&Cycle>, speed: f64) -> Cycle {
-        let c = match from {
-            Some(f) => self.run(speed, &f.state, largest(&f.amplitudes), f.amplitude),
-            None => self.run(speed, &p.state, self.observed_of(&p.state), p.amplitude),
-        };
-        (self.progress)(Progress::Run { branch: index, start: p.kind, cycle: &c, refine: false });
-        c
     }
 
     /// The watched coordinate displaced most in `x`.

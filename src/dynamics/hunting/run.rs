@@ -156,6 +156,41 @@ pub struct Cycle {
     pub periods: Vec<(f64, f64)>,
     /// The state at the end of the run.
     pub state: Vec<f64>,
+    /// The state at the first instant its periods repeated (see
+    /// [`Handoff`]); None if they never did.
+    pub handoff: Option<Handoff>,
+}
+
+impl Cycle {
+    /// Where the next speed of a continuation starts: the [`Handoff`], or
+    /// the end of the run if its periods never repeated.
+    pub fn continuation(&self) -> Handoff {
+        self.handoff.clone().unwrap_or_else(|| Handoff {
+            time: self.time,
+            state: self.state.clone(),
+            amplitudes: self.amplitudes.clone(),
+            amplitude: self.amplitude,
+        })
+    }
+}
+
+/// The state of a run at the first period, after [`Settle::min_time`], at
+/// which the last [`Settle::periods`] amplitudes repeat (the settling test
+/// without its envelope drift): the motion is on its cycle to
+/// [`Settle::rel_change`], and the run goes on only to confirm that the
+/// envelope does not creep. A continuation starts the next speed from here,
+/// so that the next speed's run can go on while this one is confirmed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Handoff {
+    /// Time into the run, s.
+    pub time: f64,
+    /// The state.
+    pub state: Vec<f64>,
+    /// Every watched coordinate's amplitude over the repeating periods, m
+    /// (as [`Cycle::amplitudes`]).
+    pub amplitudes: Vec<f64>,
+    /// The observed coordinate's, m.
+    pub amplitude: f64,
 }
 
 /// What a run needs besides the model.
@@ -183,6 +218,19 @@ pub struct RunSpec<'a> {
 
 /// Integrates from `x` (updated in place) and judges the motion.
 pub fn run_at(model: &NonlinearModel, spec: &RunSpec, x: &mut [f64]) -> Cycle {
+    run_watched(model, spec, x, &mut |_| {}, &|| false).expect("a run that cannot be cancelled")
+}
+
+/// [`run_at`] that tells `on_handoff` the run's [`Handoff`] when it is
+/// reached, and gives up (None) when `cancelled` says so (asked every 50
+/// samples).
+pub(super) fn run_watched(
+    model: &NonlinearModel,
+    spec: &RunSpec,
+    x: &mut [f64],
+    on_handoff: &mut dyn FnMut(&Handoff),
+    cancelled: &dyn Fn() -> bool,
+) -> Option<Cycle> {
     let s = spec.settle;
     let ws = vec![WheelsetInput::default(); model.wheelset_count()];
     let inp = Inputs { speed: spec.speed, mu: spec.mu, wheelsets: &ws, actuators: &[] };
@@ -202,7 +250,11 @@ pub fn run_at(model: &NonlinearModel, spec: &RunSpec, x: &mut [f64]) -> Cycle {
     let mut reason = None;
     let mut multiplicity = 0;
     let mut t = 0.0;
+    let mut handoff: Option<Handoff> = None;
     for k in 0..steps {
+        if k % 50 == 0 && cancelled() {
+            return None;
+        }
         let t0 = k as f64 * h;
         if let Err(e) = solver.integrate(&mut rhs, t0, t0 + h, x, spec.tolerance) {
             outcome = Outcome::Failed;
@@ -228,11 +280,18 @@ pub fn run_at(model: &NonlinearModel, spec: &RunSpec, x: &mut [f64]) -> Cycle {
             }
             if t >= s.min_time
                 && let Some(m) = repetition(&periods, s)
-                && drift(&periods, m.max(s.periods), s.drift_span).is_some_and(|d| d.abs() <= s.max_drift)
             {
-                outcome = Outcome::Settled;
-                multiplicity = m;
-                break;
+                if handoff.is_none() {
+                    let amplitudes = tail_amplitudes(&periods, s.periods.max(2).max(m), spec.watch.len());
+                    let h = Handoff { time: t, state: x.to_vec(), amplitude: amplitudes[spec.observed], amplitudes };
+                    on_handoff(&h);
+                    handoff = Some(h);
+                }
+                if drift(&periods, m.max(s.periods), s.drift_span).is_some_and(|d| d.abs() <= s.max_drift) {
+                    outcome = Outcome::Settled;
+                    multiplicity = m;
+                    break;
+                }
             }
         }
         // A motion that no longer crosses zero: decayed once small on both
@@ -247,18 +306,16 @@ pub fn run_at(model: &NonlinearModel, spec: &RunSpec, x: &mut [f64]) -> Cycle {
     let n = s.periods.max(2).max(multiplicity).min(periods.len());
     let tail = &periods[periods.len() - n..];
     let frequency_hz = if n > 0 { n as f64 / tail.iter().map(|p| p.duration).sum::<f64>() } else { 0.0 };
-    let amplitudes: Vec<f64> = (0..spec.watch.len())
-        .map(|i| match (outcome, periods.last()) {
-            (Outcome::Decayed, Some(p)) => p.amplitudes[i],
-            (_, Some(_)) => tail.iter().map(|p| p.amplitudes[i]).fold(0.0, f64::max),
-            (_, None) => x[spec.watch[i]].abs(),
-        })
-        .collect();
+    let amplitudes: Vec<f64> = match (outcome, periods.last()) {
+        (Outcome::Decayed, Some(p)) => p.amplitudes.clone(),
+        (_, Some(_)) => tail_amplitudes(&periods, n, spec.watch.len()),
+        (_, None) => spec.watch.iter().map(|&i| x[i].abs()).collect(),
+    };
     let amplitude = amplitudes.get(spec.observed).copied().unwrap_or(0.0);
     if outcome == Outcome::Undecided && may_decay && amplitude < decay_at && trend < 0.0 {
         outcome = Outcome::Decayed;
     }
-    Cycle {
+    Some(Cycle {
         speed: spec.speed,
         outcome,
         reason,
@@ -271,7 +328,15 @@ pub fn run_at(model: &NonlinearModel, spec: &RunSpec, x: &mut [f64]) -> Cycle {
         time: t,
         periods: periods.iter().map(|p| (p.amplitude, p.duration)).collect(),
         state: x.to_vec(),
-    }
+        handoff,
+    })
+}
+
+/// Every watched coordinate's largest amplitude over the last `n` periods
+/// (all of them if fewer), m.
+fn tail_amplitudes(periods: &[Period], n: usize, watched: usize) -> Vec<f64> {
+    let tail = &periods[periods.len() - n.min(periods.len())..];
+    (0..watched).map(|i| tail.iter().map(|p| p.amplitudes[i]).fold(0.0, f64::max)).collect()
 }
 
 /// The repetition m ≤ max_multiplicity with which the last `periods`

@@ -1,0 +1,277 @@
+//! Steps 1–2 of the search: every start followed down the speed grid, the
+//! runs of consecutive speeds overlapping.
+//!
+//! A branch's run at a speed starts from the [`Handoff`] of its run at the
+//! speed above: the state at the first instant that run's periods repeated,
+//! not its end. The run above then goes on only to confirm that its
+//! envelope does not creep (a few seconds more), while the next speed's run
+//! is already under way; a continuation thus keeps every core busy even
+//! when a single branch is left. What each run starts from is fixed by the
+//! runs above it, never by how the work was scheduled, so the diagram does
+//! not depend on the number of threads.
+//!
+//! A run started from a handoff is tentative until the run above ends: if
+//! that one decays, derails or fails after handing off, or its branch
+//! merges into another, the tentative runs below it are cancelled (and, after
+//! a derailment, the next speed starts afresh from the pattern). Levels are
+//! decided strictly in grid order, as a level-by-level search would: the
+//! outcomes, merges and progress reports are the same, only sooner.
+
+use super::run::{Cycle, Handoff, Outcome, RunSpec, run_watched};
+use super::{Pattern, Progress, Search, largest, same_cycle};
+use crate::dynamics::nonlinear::linearise;
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Condvar, Mutex};
+
+/// What the continuation found for one start.
+#[derive(Debug, Clone, Default)]
+pub(super) struct Followed {
+    /// Its runs down the grid, highest speed first.
+    pub runs: Vec<Cycle>,
+    /// The branch (an index) it merged into, and the speed at which.
+    pub duplicate_of: Option<usize>,
+    pub merged_at: Option<f64>,
+    /// Still alive at the lowest speed.
+    pub alive_at_low: bool,
+}
+
+/// A branch's decayed end for the bisection: (branch, its last living run,
+/// the speed at which it decayed).
+pub(super) type Ended = (usize, Cycle, f64);
+
+/// Where a run starts.
+enum Start {
+    Pattern,
+    From(Handoff),
+}
+
+struct Task {
+    branch: usize,
+    level: usize,
+    start: Start,
+    cancel: Arc<AtomicBool>,
+}
+
+/// The shared state of the workers.
+struct Board {
+    /// Runs waiting for a thread; the lowest level (then branch) goes first.
+    queue: Vec<Task>,
+    running: usize,
+    /// Each branch's finished runs by level, until their level is decided.
+    results: Vec<BTreeMap<usize, Cycle>>,
+    /// Each branch's queued or running runs' cancel flags, by level.
+    flags: Vec<BTreeMap<usize, Arc<AtomicBool>>>,
+    /// Levels decided so far, and the branches followed at the next one.
+    decided: usize,
+    active: Vec<usize>,
+    /// Each branch's last living run (None after a derailment: it restarts).
+    living: Vec<Option<Cycle>>,
+    out: Vec<Followed>,
+    ended: Vec<Ended>,
+}
+
+impl Board {
+    fn push(&mut self, branch: usize, level: usize, start: Start) {
+        let cancel = Arc::new(AtomicBool::new(false));
+        self.flags[branch].insert(level, cancel.clone());
+        self.queue.push(Task { branch, level, start, cancel });
+    }
+
+    fn pop(&mut self) -> Option<Task> {
+        let k = (0..self.queue.len()).min_by_key(|&k| (self.queue[k].level, self.queue[k].branch))?;
+        Some(self.queue.swap_remove(k))
+    }
+
+    /// Cancels every run of `branch` below level `level` (queued or running).
+    fn cancel_below(&mut self, branch: usize, level: usize) {
+        for (_, f) in self.flags[branch].split_off(&(level + 1)) {
+            f.store(true, Ordering::Relaxed);
+        }
+        self.queue.retain(|t| !(t.branch == branch && t.level > level));
+    }
+
+    /// Takes the finished run of `task` (not cancelled) and starts what
+    /// follows from its end.
+    fn finish(&mut self, task: &Task, c: Cycle, levels: usize) {
+        let (i, k) = (task.branch, task.level);
+        let next = k + 1 < levels;
+        match c.outcome {
+            // A run that handed off has its successor queued already.
+            Outcome::Settled | Outcome::Undecided => {
+                if c.handoff.is_none() && next {
+                    self.push(i, k + 1, Start::From(c.continuation()));
+                }
+            }
+            Outcome::Decayed => self.cancel_below(i, k),
+            Outcome::Derailed | Outcome::Failed => {
+                self.cancel_below(i, k);
+                if next {
+                    self.push(i, k + 1, Start::Pattern);
+                }
+            }
+        }
+        self.results[i].insert(k, c);
+    }
+
+    /// Decides every level whose runs are all in, in grid order: what each
+    /// branch's run means, and which branches merge (the level-by-level rule
+    /// of the module docs of [`super`]).
+    fn decide(&mut self, speeds: &[f64], starts: &[Pattern], progress: &(dyn Fn(Progress) + Sync)) {
+        while self.decided < speeds.len() && !self.active.is_empty() {
+            let d = self.decided;
+            if !self.active.iter().all(|&i| self.results[i].contains_key(&d)) {
+                return;
+            }
+            let v = speeds[d];
+            let mut next = Vec::new();
+            for &i in &self.active.clone() {
+                let c = self.results[i].remove(&d).expect("checked above");
+                progress(Progress::Run { branch: i, start: starts[i].kind, cycle: &c, refine: false });
+                match c.outcome {
+                    Outcome::Settled | Outcome::Undecided => {
+                        self.living[i] = Some(c.clone());
+                        next.push(i);
+                    }
+                    // A branch ends here (a fresh start that decays ends its pattern).
+                    Outcome::Decayed => {
+                        if let Some(f) = self.living[i].take() {
+                            self.ended.push((i, f, v));
+                        }
+                    }
+                    // A result: the next speed starts afresh from the pattern.
+                    Outcome::Derailed | Outcome::Failed => {
+                        self.living[i] = None;
+                        next.push(i);
+                    }
+                }
+                self.out[i].runs.push(c);
+            }
+            // Merge: a living branch whose cycle at this speed is another's
+            // (of a lower index) is that branch from here on.
+            let mut kept: Vec<usize> = Vec::new();
+            for &i in &next {
+                let joins = self.living[i]
+                    .as_ref()
+                    .and_then(|ci| kept.iter().copied().find(|&j| self.living[j].as_ref().is_some_and(|cj| same_cycle(ci, cj))));
+                match joins {
+                    Some(j) => {
+                        self.out[i].duplicate_of = Some(j);
+                        self.out[i].merged_at = Some(v);
+                        self.cancel_below(i, d);
+                    }
+                    None => kept.push(i),
+                }
+            }
+            self.active = kept;
+            self.decided += 1;
+        }
+        if self.decided == speeds.len() {
+            for &i in &self.active {
+                self.out[i].alive_at_low = self.living[i].is_some();
+            }
+            self.active.clear();
+        }
+    }
+}
+
+impl Search<'_> {
+    /// Follows every start down `speeds` as the module docs say, on as many
+    /// threads as rayon's pool has. Returns each start's runs, the decayed
+    /// ends for the bisection.
+    pub(super) fn continue_down(&self, starts: &[Pattern], speeds: &[f64]) -> (Vec<Followed>, Vec<Ended>) {
+        let n = starts.len();
+        let mut board = Board {
+            queue: Vec::new(),
+            running: 0,
+            results: vec![BTreeMap::new(); n],
+            flags: vec![BTreeMap::new(); n],
+            decided: 0,
+            active: (0..n).collect(),
+            living: vec![None; n],
+            out: vec![Followed::default(); n],
+            ended: Vec::new(),
+        };
+        for i in 0..n {
+            board.push(i, 0, Start::Pattern);
+        }
+        let shared = (Mutex::new(board), Condvar::new());
+        let threads = rayon::current_num_threads().max(1);
+        std::thread::scope(|scope| {
+            for _ in 0..threads {
+                scope.spawn(|| self.work(&shared, starts, speeds));
+            }
+        });
+        let board = shared.0.into_inner().unwrap_or_else(|e| e.into_inner());
+        (board.out, board.ended)
+    }
+
+    /// One worker: takes the lowest waiting run until none is waiting or
+    /// running.
+    fn work(&self, shared: &(Mutex<Board>, Condvar), starts: &[Pattern], speeds: &[f64]) {
+        let (lock, wake) = shared;
+        loop {
+            let task = {
+                let mut b = lock_board(lock);
+                loop {
+                    if let Some(t) = b.pop() {
+                        b.running += 1;
+                        break t;
+                    }
+                    if b.running == 0 {
+                        wake.notify_all();
+                        return;
+                    }
+                    b = wake.wait(b).unwrap_or_else(|e| e.into_inner());
+                }
+            };
+            let result = self.run_task(&task, starts, speeds, &mut |h: &Handoff| {
+                let mut b = lock_board(lock);
+                if task.level + 1 < speeds.len() && !task.cancel.load(Ordering::Relaxed) {
+                    b.push(task.branch, task.level + 1, Start::From(h.clone()));
+                    wake.notify_one();
+                }
+            });
+            let mut b = lock_board(lock);
+            b.running -= 1;
+            if let Some(flag) = b.flags[task.branch].get(&task.level)
+                && Arc::ptr_eq(flag, &task.cancel)
+            {
+                b.flags[task.branch].remove(&task.level);
+            }
+            if let Some(c) = result
+                && !task.cancel.load(Ordering::Relaxed)
+            {
+                b.finish(&task, c, speeds.len());
+                b.decide(speeds, starts, self.progress);
+            }
+            wake.notify_all();
+        }
+    }
+
+    /// The run of `task`; None when it was cancelled.
+    fn run_task(&self, task: &Task, starts: &[Pattern], speeds: &[f64], on_handoff: &mut dyn FnMut(&Handoff)) -> Option<Cycle> {
+        let p = &starts[task.branch];
+        let (mut x, observed, reference) = match &task.start {
+            Start::Pattern => (p.state.clone(), self.observed_of(&p.state), p.amplitude),
+            Start::From(h) => (h.state.clone(), largest(&h.amplitudes), h.amplitude),
+        };
+        let speed = speeds[task.level];
+        let spec = RunSpec {
+            speed,
+            mu: self.opts.mu,
+            watch: &self.watch.index,
+            observed,
+            reference,
+            centre_stable: linearise::centre_is_stable(self.model, speed, self.opts.mu),
+            settle: &self.opts.settle,
+            tolerance: self.opts.tolerance,
+        };
+        run_watched(self.model, &spec, &mut x, on_handoff, &|| task.cancel.load(Ordering::Relaxed))
+    }
+}
+
+/// The board, also after a worker panicked while holding it.
+fn lock_board(m: &Mutex<Board>) -> std::sync::MutexGuard<'_, Board> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
