@@ -61,6 +61,17 @@ const A: [[f64; 6]; 7] = [
     [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
     [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
 ];
+/// Weights of the continuous extension's last coefficient (Hairer, Nørsett
+/// & Wanner, *Solving ODEs I*, the dense output of DOPRI5).
+const D: [f64; 7] = [
+    -12715105075.0 / 11282082432.0,
+    0.0,
+    87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0,
+    69997945.0 / 29380423.0,
+];
 /// Difference between the 5th- and 4th-order weights.
 const E: [f64; 7] = [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0];
 
@@ -73,6 +84,11 @@ pub const MAX_STEPS: usize = 1_000_000;
 pub struct Dopri5 {
     k: [Vec<f64>; 7],
     tmp: Vec<f64>,
+    /// The continuous extension's coefficients of the last accepted step
+    /// and the state sampled from it ([`Dopri5::integrate_sampled`]; empty
+    /// until it is used).
+    dense: Vec<[f64; 5]>,
+    sample: Vec<f64>,
     h: f64,
     fsal_valid: bool,
     abs_scale: Vec<f64>,
@@ -83,7 +99,16 @@ pub struct Dopri5 {
 impl Dopri5 {
     /// An integrator for `n` states.
     pub fn new(n: usize) -> Dopri5 {
-        Dopri5 { k: std::array::from_fn(|_| vec![0.0; n]), tmp: vec![0.0; n], h: 0.0, fsal_valid: false, abs_scale: vec![1.0; n], steps: 0 }
+        Dopri5 {
+            k: std::array::from_fn(|_| vec![0.0; n]),
+            tmp: vec![0.0; n],
+            dense: Vec::new(),
+            sample: Vec::new(),
+            h: 0.0,
+            fsal_valid: false,
+            abs_scale: vec![1.0; n],
+            steps: 0,
+        }
     }
 
     /// The step size the next call starts with (0: choose one).
@@ -119,10 +144,94 @@ impl Dopri5 {
     where
         F: FnMut(f64, &[f64], &mut [f64]),
     {
+        self.drive(f, t0, t1, x, tol, &mut |_: &mut Self, _: f64, _: f64, _: &[f64]| false).map(|_| ())
+    }
+
+    /// Integrates from `t0` towards `t1` with the steps the error control
+    /// chooses (landing only on `t1`), and hands `on_sample` the state at
+    /// every `t0 + k·dt` (k = 1, 2, …, up to `t1`) from the method's
+    /// continuous extension (4th order, Hairer, Nørsett & Wanner's for
+    /// DOPRI5): a caller that only watches the motion at a fixed rate does
+    /// not cut the steps at every sample. When `on_sample(t, x)` returns
+    /// false the integration stops there with `x` the state at that sample
+    /// (Ok(Some(t))); Ok(None) when `t1` was reached. The step size is kept
+    /// as with [`Dopri5::integrate`], so a later call continues (after a stop
+    /// at a sample the stored step belongs to the step that contained it).
+    pub fn integrate_sampled<F, S>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        t1: f64,
+        dt: f64,
+        x: &mut [f64],
+        tol: Tolerance,
+        on_sample: &mut S,
+    ) -> Result<Option<f64>, IntegrationError>
+    where
+        F: FnMut(f64, &[f64], &mut [f64]),
+        S: FnMut(f64, &[f64]) -> bool,
+    {
+        if !(dt > 0.0) {
+            return Ok(None);
+        }
+        let n = x.len();
+        self.dense.resize(n, [0.0; 5]);
+        self.sample.resize(n, 0.0);
+        let mut next = 1usize;
+        let mut stopped = None;
+        let mut hook = |me: &mut Self, t: f64, h: f64, x_old: &[f64]| {
+            me.set_dense(h, x_old);
+            loop {
+                let ts = t0 + next as f64 * dt;
+                if ts > t + h * (1.0 + 1e-12) || ts > t1 + 1e-12 * dt {
+                    return false;
+                }
+                let theta = ((ts - t) / h).clamp(0.0, 1.0);
+                let t1m = 1.0 - theta;
+                for (y, d) in me.sample.iter_mut().zip(&me.dense) {
+                    *y = d[0] + theta * (d[1] + t1m * (d[2] + theta * (d[3] + t1m * d[4])));
+                }
+                next += 1;
+                if !on_sample(ts, &me.sample) {
+                    stopped = Some(ts);
+                    return true;
+                }
+            }
+        };
+        let stop = self.drive(f, t0, t1, x, tol, &mut hook)?;
+        if stop {
+            x.copy_from_slice(&self.sample);
+        }
+        Ok(stopped)
+    }
+
+    /// The continuous extension of the step just accepted, of size `h` from
+    /// `x_old` (the new state in `tmp`, its derivative in `k[6]`).
+    fn set_dense(&mut self, h: f64, x_old: &[f64]) {
+        for (i, d) in self.dense.iter_mut().enumerate() {
+            let dy = self.tmp[i] - x_old[i];
+            let b = h * self.k[0][i] - dy;
+            let mut acc = 0.0;
+            for (s, ds) in D.iter().enumerate() {
+                acc += ds * self.k[s][i];
+            }
+            *d = [x_old[i], dy, b, dy - h * self.k[6][i] - b, h * acc];
+        }
+    }
+
+    /// The step loop of [`Dopri5::integrate`]: after each accepted step
+    /// `accepted(self, t, h, x_old)` is called (the new state in `tmp`)
+    /// before `x` is updated; when it returns true the loop stops there
+    /// (Ok(true)).
+    fn drive<F, H>(&mut self, f: &mut F, t0: f64, t1: f64, x: &mut [f64], tol: Tolerance, accepted: &mut H) -> Result<bool, IntegrationError>
+    where
+        F: FnMut(f64, &[f64], &mut [f64]),
+        H: FnMut(&mut Self, f64, f64, &[f64]) -> bool,
+    {
         let n = x.len();
         let span = t1 - t0;
         if span <= 0.0 {
-            return Ok(());
+            return Ok(false);
         }
         // The stored derivative belongs to the state at the end of the last
         // call, which is only valid if the caller did not touch x; re-evaluate.
@@ -188,12 +297,16 @@ impl Dopri5 {
                     factor = factor.min(1.0);
                 }
                 after_rejection = false;
-                t = if last { t1 } else { t + h };
-                x.copy_from_slice(&self.tmp);
-                self.k.swap(0, 6);
                 if !last || factor < 1.0 {
                     self.h = h * factor;
                 }
+                if accepted(self, t, h, x) {
+                    self.fsal_valid = false;
+                    return Ok(true);
+                }
+                t = if last { t1 } else { t + h };
+                x.copy_from_slice(&self.tmp);
+                self.k.swap(0, 6);
             } else {
                 after_rejection = true;
                 self.h = h * factor.min(1.0);
@@ -202,7 +315,7 @@ impl Dopri5 {
                 }
             }
         }
-        Ok(())
+        Ok(false)
     }
 }
 
@@ -254,6 +367,48 @@ mod tests {
         let wd = w * (1.0 - z * z).sqrt();
         let exact = (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin());
         assert!((x[0] - exact).abs() < 1e-7, "{} vs {}", x[0], exact);
+    }
+
+    /// Samples from the continuous extension: every 1 ms of the damped
+    /// oscillator agrees with the closed form to the tolerance's order while
+    /// the steps (≈ 3 ms) are far fewer than the samples; a sample that
+    /// returns false stops the run with the state at that instant.
+    #[test]
+    fn samples_follow_the_closed_form_between_the_steps() {
+        let (w, z): (f64, f64) = (2.0 * std::f64::consts::PI * 5.0, 0.05);
+        let wd = w * (1.0 - z * z).sqrt();
+        let exact = |t: f64| (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin());
+        let mut f = |_t: f64, x: &[f64], d: &mut [f64]| {
+            d[0] = x[1];
+            d[1] = -w * w * x[0] - 2.0 * z * w * x[1];
+        };
+        let tol = Tolerance { rel: 1e-7, abs: 1e-10 };
+        let mut x = vec![1.0, 0.0];
+        let mut s = Dopri5::new(2);
+        let (mut count, mut worst) = (0usize, 0.0f64);
+        let end = s
+            .integrate_sampled(&mut f, 0.0, 1.0, 1e-3, &mut x, tol, &mut |t, y| {
+                count += 1;
+                worst = worst.max((y[0] - exact(t)).abs());
+                true
+            })
+            .unwrap();
+        assert_eq!((end, count), (None, 1000));
+        assert!(worst < 2e-6, "worst sample error {worst}");
+        assert!(s.steps < 400, "{} steps for 1000 samples", s.steps);
+        assert!((x[0] - exact(1.0)).abs() < 1e-6, "end state {} vs {}", x[0], exact(1.0));
+        // Stopping at the 437th sample leaves the state at t = 0.437 s.
+        let mut x = vec![1.0, 0.0];
+        let mut k = 0;
+        let end = Dopri5::new(2)
+            .integrate_sampled(&mut f, 0.0, 1.0, 1e-3, &mut x, tol, &mut |_, _| {
+                k += 1;
+                k < 437
+            })
+            .unwrap();
+        let t = end.expect("stopped at a sample");
+        assert!((t - 0.437).abs() < 1e-12, "{t}");
+        assert!((x[0] - exact(0.437)).abs() < 2e-6, "{} vs {}", x[0], exact(0.437));
     }
 
     /// A component with a larger absolute-tolerance scale is held to that
