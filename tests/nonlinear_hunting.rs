@@ -328,9 +328,10 @@ fn the_diagram_does_not_depend_on_the_thread_count() {
     assert!(one.branches.iter().any(|b| b.points.len() >= 3), "a branch followed over three speeds");
     assert_eq!(one, three);
     let watch = Watch::of(&asm);
-    let mut rerun = 0;
+    let (mut rerun, mut joined) = (0, 0);
     for b in &one.branches {
-        for c in b.points.iter().filter(|c| c.outcome == Outcome::Settled) {
+        // (A branch's run where it joins another is that run's handoff itself.)
+        for c in b.points.iter().filter(|c| c.outcome == Outcome::Settled && b.merged_at != Some(c.speed)) {
             let h = c.handoff.as_ref().expect("a settled run's periods repeated");
             assert!(h.time >= o.settle.min_time && h.time <= c.time, "handoff at {} s of {} s", h.time, c.time);
         }
@@ -350,11 +351,20 @@ fn the_diagram_does_not_depend_on_the_thread_count() {
                 tolerance: o.tolerance,
             };
             let mut x = h.state.clone();
-            assert_eq!(hunting::run_at(&m, &spec, &mut x), pair[1], "the run at {} m/s", pair[1].speed);
+            let full = hunting::run_at(&m, &spec, &mut x);
+            // A branch that joins another there is stopped at its handoff.
+            let expected = if b.merged_at == Some(pair[1].speed) {
+                joined += 1;
+                *full.handoff.clone().expect("a joining run handed off")
+            } else {
+                full
+            };
+            assert_eq!(expected, pair[1], "the run at {} m/s", pair[1].speed);
             rerun += 1;
         }
     }
     assert!(rerun >= 2, "{rerun} runs repeated");
+    assert!(joined >= 1, "a branch joined another (its run stopped at its handoff)");
 }
 
 /// A speed that derails is a result, and the search goes on below it: the

@@ -1,23 +1,30 @@
 //! Steps 1–2 of the search: every start followed down the speed grid, the
 //! runs of consecutive speeds overlapping.
 //!
-//! A branch's run at a speed starts from the [`Handoff`] of its run at the
-//! speed above: the state at the first instant that run's periods repeated,
-//! not its end. The run above then goes on only to confirm that its
-//! envelope does not creep (a few seconds more), while the next speed's run
-//! is already under way; a continuation thus keeps every core busy even
-//! when a single branch is left. What each run starts from is fixed by the
-//! runs above it, never by how the work was scheduled, so the diagram does
-//! not depend on the number of threads.
+//! A branch's run at a speed starts from the handoff ([`Cycle::handoff`]) of
+//! its run at the speed above: the state at the first instant that run's
+//! periods repeated, not its end. The run above then goes on only to confirm
+//! that its envelope does not creep (four seconds more), while the next
+//! speed's run is already under way, so a continuation keeps every core busy
+//! even when a single branch is left.
+//!
+//! Merging is judged on the same records: a branch whose run at a speed
+//! repeats the cycle of a branch of lower index at that speed (frequency
+//! within 1 %, every watched amplitude within 2 %) joins it there, and its
+//! run is stopped at its handoff instead of confirming a cycle the other
+//! branch confirms. A branch's record for merging is its handoff, or its
+//! final run if its periods never repeated; branches are judged in index
+//! order, each once every branch below it has its record.
 //!
 //! A run started from a handoff is tentative until the run above ends: if
 //! that one decays, derails or fails after handing off, or its branch
-//! merges into another, the tentative runs below it are cancelled (and, after
-//! a derailment, the next speed starts afresh from the pattern). Levels are
-//! decided strictly in grid order, as a level-by-level search would: the
-//! outcomes, merges and progress reports are the same, only sooner.
+//! merges, the runs below it are cancelled (after a derailment the next
+//! speed starts afresh from the pattern). Levels are decided in grid order.
+//! What each run starts from, and every decision, is fixed by the runs'
+//! results, never by how the work was scheduled, so the diagram does not
+//! depend on the number of threads.
 
-use super::run::{Cycle, Handoff, Outcome, RunSpec, run_watched};
+use super::run::{Cycle, Outcome, RunSpec, run_watched};
 use super::{Pattern, Progress, Search, largest, same_cycle};
 use crate::dynamics::nonlinear::linearise;
 use std::collections::BTreeMap;
@@ -40,10 +47,10 @@ pub(super) struct Followed {
 /// the speed at which it decayed).
 pub(super) type Ended = (usize, Cycle, f64);
 
-/// Where a run starts.
+/// Where a run starts: its pattern, or a run's handoff at the speed above.
 enum Start {
     Pattern,
-    From(Handoff),
+    From(Cycle),
 }
 
 struct Task {
@@ -58,13 +65,17 @@ struct Board {
     /// Runs waiting for a thread; the lowest level (then branch) goes first.
     queue: Vec<Task>,
     running: usize,
-    /// Each branch's finished runs by level, until their level is decided.
+    /// Each branch's finished runs and handoffs by level, until their level
+    /// is decided.
     results: Vec<BTreeMap<usize, Cycle>>,
+    handoffs: Vec<BTreeMap<usize, Cycle>>,
     /// Each branch's queued or running runs' cancel flags, by level.
     flags: Vec<BTreeMap<usize, Arc<AtomicBool>>>,
     /// Levels decided so far, and the branches followed at the next one.
     decided: usize,
     active: Vec<usize>,
+    /// Merges found at the level being decided: branch → the branch it joins.
+    joins: BTreeMap<usize, usize>,
     /// Each branch's last living run (None after a derailment: it restarts).
     living: Vec<Option<Cycle>>,
     out: Vec<Followed>,
@@ -83,12 +94,22 @@ impl Board {
         Some(self.queue.swap_remove(k))
     }
 
-    /// Cancels every run of `branch` below level `level` (queued or running).
-    fn cancel_below(&mut self, branch: usize, level: usize) {
-        for (_, f) in self.flags[branch].split_off(&(level + 1)) {
+    /// Cancels every run of `branch` at level `level` and below it (queued
+    /// or running).
+    fn cancel_from(&mut self, branch: usize, level: usize) {
+        for (_, f) in self.flags[branch].split_off(&level) {
             f.store(true, Ordering::Relaxed);
         }
-        self.queue.retain(|t| !(t.branch == branch && t.level > level));
+        self.queue.retain(|t| !(t.branch == branch && t.level >= level));
+    }
+
+    /// Takes the handoff of a running (not cancelled) task and queues the
+    /// next speed from it.
+    fn handed_off(&mut self, task: &Task, c: &Cycle, levels: usize) {
+        self.handoffs[task.branch].insert(task.level, c.clone());
+        if task.level + 1 < levels {
+            self.push(task.branch, task.level + 1, Start::From(c.clone()));
+        }
     }
 
     /// Takes the finished run of `task` (not cancelled) and starts what
@@ -100,12 +121,12 @@ impl Board {
             // A run that handed off has its successor queued already.
             Outcome::Settled | Outcome::Undecided => {
                 if c.handoff.is_none() && next {
-                    self.push(i, k + 1, Start::From(c.continuation()));
+                    self.push(i, k + 1, Start::From(c.clone()));
                 }
             }
-            Outcome::Decayed => self.cancel_below(i, k),
+            Outcome::Decayed => self.cancel_from(i, k + 1),
             Outcome::Derailed | Outcome::Failed => {
-                self.cancel_below(i, k);
+                self.cancel_from(i, k + 1);
                 if next {
                     self.push(i, k + 1, Start::Pattern);
                 }
@@ -114,56 +135,88 @@ impl Board {
         self.results[i].insert(k, c);
     }
 
-    /// Decides every level whose runs are all in, in grid order: what each
-    /// branch's run means, and which branches merge (the level-by-level rule
-    /// of the module docs of [`super`]).
+    /// Branch i's record for merging at level d: its handoff, or its final
+    /// run if that came without one; None while neither is known.
+    fn record(&self, i: usize, d: usize) -> Option<&Cycle> {
+        self.handoffs[i].get(&d).or_else(|| self.results[i].get(&d).filter(|c| c.handoff.is_none()))
+    }
+
+    /// Decides what can be decided: at the lowest undecided level, the
+    /// merges of branches whose records (and those of every branch below
+    /// them) are known — a branch that joins another is stopped at once —
+    /// and, once every branch that goes on has its final run, the level
+    /// itself (the rule of the module docs of [`super`]).
     fn decide(&mut self, speeds: &[f64], starts: &[Pattern], progress: &(dyn Fn(Progress) + Sync)) {
         while self.decided < speeds.len() && !self.active.is_empty() {
             let d = self.decided;
-            if !self.active.iter().all(|&i| self.results[i].contains_key(&d)) {
-                return;
-            }
-            let v = speeds[d];
-            let mut next = Vec::new();
-            for &i in &self.active.clone() {
-                let c = self.results[i].remove(&d).expect("checked above");
-                progress(Progress::Run { branch: i, start: starts[i].kind, cycle: &c, refine: false });
-                match c.outcome {
-                    Outcome::Settled | Outcome::Undecided => {
-                        self.living[i] = Some(c.clone());
-                        next.push(i);
-                    }
-                    // A branch ends here (a fresh start that decays ends its pattern).
-                    Outcome::Decayed => {
-                        if let Some(f) = self.living[i].take() {
-                            self.ended.push((i, f, v));
-                        }
-                    }
-                    // A result: the next speed starts afresh from the pattern.
-                    Outcome::Derailed | Outcome::Failed => {
-                        self.living[i] = None;
-                        next.push(i);
-                    }
-                }
-                self.out[i].runs.push(c);
-            }
-            // Merge: a living branch whose cycle at this speed is another's
-            // (of a lower index) is that branch from here on.
+            // Merges, in index order, as far as the records are known.
             let mut kept: Vec<usize> = Vec::new();
-            for &i in &next {
-                let joins = self.living[i]
-                    .as_ref()
-                    .and_then(|ci| kept.iter().copied().find(|&j| self.living[j].as_ref().is_some_and(|cj| same_cycle(ci, cj))));
-                match joins {
-                    Some(j) => {
-                        self.out[i].duplicate_of = Some(j);
-                        self.out[i].merged_at = Some(v);
-                        self.cancel_below(i, d);
-                    }
+            let mut known = true;
+            let mut found = Vec::new();
+            for &i in &self.active {
+                let Some(ci) = self.record(i, d) else {
+                    known = false;
+                    break;
+                };
+                if !ci.outcome.alive() {
+                    continue;
+                }
+                match self.joins.get(&i).copied().or_else(|| kept.iter().copied().find(|&j| self.record(j, d).is_some_and(|cj| same_cycle(ci, cj)))) {
+                    Some(j) => found.push((i, j)),
                     None => kept.push(i),
                 }
             }
-            self.active = kept;
+            for (i, j) in found {
+                if self.joins.insert(i, j).is_none() {
+                    // Its run here stops at the record it joined with.
+                    let from = if self.handoffs[i].contains_key(&d) { d } else { d + 1 };
+                    self.cancel_from(i, from);
+                }
+            }
+            if !known || self.active.iter().any(|&i| !self.joins.contains_key(&i) && !self.results[i].contains_key(&d)) {
+                return;
+            }
+            // The level: every branch's run, in index order.
+            let v = speeds[d];
+            let mut next = Vec::new();
+            for &i in &self.active.clone() {
+                let c = match self.joins.get(&i) {
+                    Some(&j) => {
+                        self.out[i].duplicate_of = Some(j);
+                        self.out[i].merged_at = Some(v);
+                        let mut c = self.handoffs[i].remove(&d).or_else(|| self.results[i].remove(&d)).expect("a joining record");
+                        c.handoff = None;
+                        c
+                    }
+                    None => {
+                        let c = self.results[i].remove(&d).expect("checked above");
+                        match c.outcome {
+                            Outcome::Settled | Outcome::Undecided => {
+                                self.living[i] = Some(c.clone());
+                                next.push(i);
+                            }
+                            // A branch ends here (a fresh start that decays ends its pattern).
+                            Outcome::Decayed => {
+                                if let Some(f) = self.living[i].take() {
+                                    self.ended.push((i, f, v));
+                                }
+                            }
+                            // A result: the next speed starts afresh from the pattern.
+                            Outcome::Derailed | Outcome::Failed => {
+                                self.living[i] = None;
+                                next.push(i);
+                            }
+                        }
+                        c
+                    }
+                };
+                progress(Progress::Run { branch: i, start: starts[i].kind, cycle: &c, refine: false });
+                self.out[i].runs.push(c);
+                self.handoffs[i].remove(&d);
+                self.results[i].remove(&d);
+            }
+            self.joins.clear();
+            self.active = next;
             self.decided += 1;
         }
         if self.decided == speeds.len() {
@@ -177,17 +230,19 @@ impl Board {
 
 impl Search<'_> {
     /// Follows every start down `speeds` as the module docs say, on as many
-    /// threads as rayon's pool has. Returns each start's runs, the decayed
-    /// ends for the bisection.
+    /// threads as rayon's pool has. Returns each start's runs and the
+    /// decayed ends for the bisection.
     pub(super) fn continue_down(&self, starts: &[Pattern], speeds: &[f64]) -> (Vec<Followed>, Vec<Ended>) {
         let n = starts.len();
         let mut board = Board {
             queue: Vec::new(),
             running: 0,
             results: vec![BTreeMap::new(); n],
+            handoffs: vec![BTreeMap::new(); n],
             flags: vec![BTreeMap::new(); n],
             decided: 0,
             active: (0..n).collect(),
+            joins: BTreeMap::new(),
             living: vec![None; n],
             out: vec![Followed::default(); n],
             ended: Vec::new(),
@@ -225,11 +280,12 @@ impl Search<'_> {
                     b = wake.wait(b).unwrap_or_else(|e| e.into_inner());
                 }
             };
-            let result = self.run_task(&task, starts, speeds, &mut |h: &Handoff| {
+            let result = self.run_task(&task, starts, speeds, &mut |h: &Cycle| {
                 let mut b = lock_board(lock);
-                if task.level + 1 < speeds.len() && !task.cancel.load(Ordering::Relaxed) {
-                    b.push(task.branch, task.level + 1, Start::From(h.clone()));
-                    wake.notify_one();
+                if !task.cancel.load(Ordering::Relaxed) {
+                    b.handed_off(&task, h, speeds.len());
+                    b.decide(speeds, starts, self.progress);
+                    wake.notify_all();
                 }
             });
             let mut b = lock_board(lock);
@@ -250,11 +306,11 @@ impl Search<'_> {
     }
 
     /// The run of `task`; None when it was cancelled.
-    fn run_task(&self, task: &Task, starts: &[Pattern], speeds: &[f64], on_handoff: &mut dyn FnMut(&Handoff)) -> Option<Cycle> {
+    fn run_task(&self, task: &Task, starts: &[Pattern], speeds: &[f64], on_handoff: &mut dyn FnMut(&Cycle)) -> Option<Cycle> {
         let p = &starts[task.branch];
         let (mut x, observed, reference) = match &task.start {
             Start::Pattern => (p.state.clone(), self.observed_of(&p.state), p.amplitude),
-            Start::From(h) => (h.state.clone(), largest(&h.amplitudes), h.amplitude),
+            Start::From(c) => (c.state.clone(), largest(&c.amplitudes), c.amplitude),
         };
         let speed = speeds[task.level];
         let spec = RunSpec {

@@ -80,7 +80,7 @@ mod patterns;
 mod run;
 
 pub use patterns::{Pattern, PatternKind, Watch, pattern};
-pub use run::{Cycle, Handoff, Outcome, RunSpec, Settle, Stop, growth_rate_of, run_at};
+pub use run::{Cycle, Outcome, RunSpec, Settle, Stop, growth_rate_of, run_at};
 
 use super::integrate::{Dopri5, IntegrationError, Tolerance};
 use super::nonlinear::{Inputs, NonlinearModel, Validity, WheelsetInput, linearise};

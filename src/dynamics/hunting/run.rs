@@ -156,41 +156,24 @@ pub struct Cycle {
     pub periods: Vec<(f64, f64)>,
     /// The state at the end of the run.
     pub state: Vec<f64>,
-    /// The state at the first instant its periods repeated (see
-    /// [`Handoff`]); None if they never did.
-    pub handoff: Option<Handoff>,
+    /// The run as it stood at its handoff: the first period, after
+    /// [`Settle::min_time`], at which the last [`Settle::periods`]
+    /// amplitudes repeated (the settling test without the envelope's drift),
+    /// recorded as if it had settled there (its own `handoff` None). The
+    /// motion is then on its cycle to [`Settle::rel_change`]; the run goes on
+    /// only to confirm that the envelope does not creep. None if the periods
+    /// never repeated.
+    pub handoff: Option<Box<Cycle>>,
 }
 
 impl Cycle {
-    /// Where the next speed of a continuation starts: the [`Handoff`], or
-    /// the end of the run if its periods never repeated.
-    pub fn continuation(&self) -> Handoff {
-        self.handoff.clone().unwrap_or_else(|| Handoff {
-            time: self.time,
-            state: self.state.clone(),
-            amplitudes: self.amplitudes.clone(),
-            amplitude: self.amplitude,
-        })
+    /// Where the next speed of a continuation starts: the handoff, or the
+    /// end of the run if its periods never repeated. A continuation starts
+    /// from here so that the next speed's run goes on while this one is
+    /// confirmed.
+    pub fn continuation(&self) -> &Cycle {
+        self.handoff.as_deref().unwrap_or(self)
     }
-}
-
-/// The state of a run at the first period, after [`Settle::min_time`], at
-/// which the last [`Settle::periods`] amplitudes repeat (the settling test
-/// without its envelope drift): the motion is on its cycle to
-/// [`Settle::rel_change`], and the run goes on only to confirm that the
-/// envelope does not creep. A continuation starts the next speed from here,
-/// so that the next speed's run can go on while this one is confirmed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Handoff {
-    /// Time into the run, s.
-    pub time: f64,
-    /// The state.
-    pub state: Vec<f64>,
-    /// Every watched coordinate's amplitude over the repeating periods, m
-    /// (as [`Cycle::amplitudes`]).
-    pub amplitudes: Vec<f64>,
-    /// The observed coordinate's, m.
-    pub amplitude: f64,
 }
 
 /// What a run needs besides the model.
@@ -221,14 +204,14 @@ pub fn run_at(model: &NonlinearModel, spec: &RunSpec, x: &mut [f64]) -> Cycle {
     run_watched(model, spec, x, &mut |_| {}, &|| false).expect("a run that cannot be cancelled")
 }
 
-/// [`run_at`] that tells `on_handoff` the run's [`Handoff`] when it is
-/// reached, and gives up (None) when `cancelled` says so (asked every 50
-/// samples).
+/// [`run_at`] that tells `on_handoff` the run's handoff (see
+/// [`Cycle::handoff`]) when it is reached, and gives up (None) when
+/// `cancelled` says so (asked every 50 samples).
 pub(super) fn run_watched(
     model: &NonlinearModel,
     spec: &RunSpec,
     x: &mut [f64],
-    on_handoff: &mut dyn FnMut(&Handoff),
+    on_handoff: &mut dyn FnMut(&Cycle),
     cancelled: &dyn Fn() -> bool,
 ) -> Option<Cycle> {
     let s = spec.settle;
@@ -240,7 +223,7 @@ pub(super) fn run_watched(
     model.abs_tolerance_scales(spec.speed, &mut scale);
     solver.set_abs_scale(&scale);
     let h = s.sample_step;
-    let steps = (s.max_time / h).ceil() as usize;
+    let samples = (s.max_time / h).ceil() as usize;
     let decay_at = (s.decay_fraction * spec.reference.abs()).max(s.floor);
     let may_decay = spec.centre_stable != Some(false);
     let watched = |x: &[f64]| spec.watch.iter().map(|&i| x[i]).collect::<Vec<f64>>();
@@ -250,47 +233,48 @@ pub(super) fn run_watched(
     let mut reason = None;
     let mut multiplicity = 0;
     let mut t = 0.0;
-    let mut handoff: Option<Handoff> = None;
-    for k in 0..steps {
+    let mut handoff: Option<Box<Cycle>> = None;
+    let mut was_cancelled = false;
+    // Sample k (1, 2, …) at k·h, from the integrator's continuous extension:
+    // the steps are the error control's, not cut at every sample. Returns
+    // false to end the run.
+    let mut k = 0usize;
+    let mut sample = |ts: f64, x: &[f64]| -> bool {
         if k % 50 == 0 && cancelled() {
-            return None;
+            was_cancelled = true;
+            return false;
         }
-        let t0 = k as f64 * h;
-        if let Err(e) = solver.integrate(&mut rhs, t0, t0 + h, x, spec.tolerance) {
-            outcome = Outcome::Failed;
-            reason = Some(Stop::Integration { time: t0, error: e });
-            break;
-        }
-        t = t0 + h;
-        if k % 50 == 49
+        let t0 = t;
+        t = ts;
+        k += 1;
+        if k % 50 == 0
             && let Err(why) = model.validity(x, &inp)
         {
             outcome = Outcome::Derailed;
             reason = Some(Stop::Invalid { time: t, reason: why });
-            break;
+            return false;
         }
         let y = watched(x);
-        if let Some(p) = tracker.sample(t0, h, &y) {
+        if let Some(p) = tracker.sample(t0, t - t0, &y) {
             periods.push(p);
             let trend = growth_rate(&periods, s.trend_window);
             let a = periods.last().map_or(0.0, |p| p.amplitude);
             if may_decay && a < decay_at && trend < 0.0 {
                 outcome = Outcome::Decayed;
-                break;
+                return false;
             }
             if t >= s.min_time
                 && let Some(m) = repetition(&periods, s)
             {
                 if handoff.is_none() {
-                    let amplitudes = tail_amplitudes(&periods, s.periods.max(2).max(m), spec.watch.len());
-                    let h = Handoff { time: t, state: x.to_vec(), amplitude: amplitudes[spec.observed], amplitudes };
-                    on_handoff(&h);
-                    handoff = Some(h);
+                    let c = record(spec, Outcome::Settled, None, m, t, x, &periods, None);
+                    on_handoff(&c);
+                    handoff = Some(Box::new(c));
                 }
                 if drift(&periods, m.max(s.periods), s.drift_span).is_some_and(|d| d.abs() <= s.max_drift) {
                     outcome = Outcome::Settled;
                     multiplicity = m;
-                    break;
+                    return false;
                 }
             }
         }
@@ -299,23 +283,64 @@ pub(super) fn run_watched(
         let yo = y[spec.observed];
         if may_decay && t - tracker.last_up.unwrap_or(0.0) > 2.0 && yo.abs() < decay_at && tracker.before.abs() < decay_at {
             outcome = Outcome::Decayed;
-            break;
+            return false;
+        }
+        true
+    };
+    // In chunks of CHUNK samples (each call's step count stays far below
+    // the integrator's limit on a 30 s run); the step size carries over.
+    const CHUNK: usize = 500;
+    let mut first = 0usize;
+    while first < samples {
+        let last = (first + CHUNK).min(samples);
+        let (ta, tb) = (first as f64 * h, last as f64 * h);
+        match solver.integrate_sampled(&mut rhs, ta, tb, h, x, spec.tolerance, &mut sample) {
+            Ok(None) => first = last,
+            Ok(Some(_)) => break,
+            Err(e) => {
+                // The start of the sample interval that failed.
+                let time = (first as f64 * h).max(t_of(&e, h));
+                outcome = Outcome::Failed;
+                reason = Some(Stop::Integration { time, error: e });
+                break;
+            }
         }
     }
-    let trend = growth_rate(&periods, s.trend_window);
+    if was_cancelled {
+        return None;
+    }
+    let mut c = record(spec, outcome, reason, multiplicity, t, x, &periods, handoff);
+    if c.outcome == Outcome::Undecided && may_decay && c.amplitude < decay_at && c.growth_rate < 0.0 {
+        c.outcome = Outcome::Decayed;
+    }
+    Some(c)
+}
+
+/// What a run that ended with `outcome` at `t` (state `x`, periods `periods`)
+/// reports.
+#[allow(clippy::too_many_arguments)]
+fn record(
+    spec: &RunSpec,
+    outcome: Outcome,
+    reason: Option<Stop>,
+    multiplicity: usize,
+    t: f64,
+    x: &[f64],
+    periods: &[Period],
+    handoff: Option<Box<Cycle>>,
+) -> Cycle {
+    let s = spec.settle;
+    let trend = growth_rate(periods, s.trend_window);
     let n = s.periods.max(2).max(multiplicity).min(periods.len());
     let tail = &periods[periods.len() - n..];
     let frequency_hz = if n > 0 { n as f64 / tail.iter().map(|p| p.duration).sum::<f64>() } else { 0.0 };
     let amplitudes: Vec<f64> = match (outcome, periods.last()) {
         (Outcome::Decayed, Some(p)) => p.amplitudes.clone(),
-        (_, Some(_)) => tail_amplitudes(&periods, n, spec.watch.len()),
+        (_, Some(_)) => tail_amplitudes(periods, n, spec.watch.len()),
         (_, None) => spec.watch.iter().map(|&i| x[i].abs()).collect(),
     };
     let amplitude = amplitudes.get(spec.observed).copied().unwrap_or(0.0);
-    if outcome == Outcome::Undecided && may_decay && amplitude < decay_at && trend < 0.0 {
-        outcome = Outcome::Decayed;
-    }
-    Some(Cycle {
+    Cycle {
         speed: spec.speed,
         outcome,
         reason,
@@ -329,7 +354,15 @@ pub(super) fn run_watched(
         periods: periods.iter().map(|p| (p.amplitude, p.duration)).collect(),
         state: x.to_vec(),
         handoff,
-    })
+    }
+}
+
+/// The start of the sample interval (of length `h`) in which `e` happened.
+fn t_of(e: &IntegrationError, h: f64) -> f64 {
+    match e {
+        IntegrationError::StepUnderflow { t, .. } | IntegrationError::NonFinite(t) => (t / h).floor() * h,
+        IntegrationError::TooManySteps(_) => 0.0,
+    }
 }
 
 /// Every watched coordinate's largest amplitude over the last `n` periods
