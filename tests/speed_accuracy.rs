@@ -116,9 +116,9 @@ fn cycles_agree(label: &str, m: &NonlinearModel, inp: &Inputs, start: (usize, f6
 
 /// The Manchester coach on S1002/UIC60 with Shen–Hedrick–Elkins creep at
 /// 64 m/s, started with the leading wheelset at 3 mm: above its nonlinear
-/// critical speed (55.4 m/s, tests/python/test_nonlinear_coach.py) the
+/// critical speed (55.1 m/s, tests/python/test_nonlinear_coach.py) the
 /// leading bogie settles on a limit cycle of about 1.9 mm at 5.5 Hz
-/// (`railfmu hunting`'s diagram in BENCHMARKS.md: 1.868 mm, 5.513 Hz).
+/// (`railfmu hunting`'s diagram in BENCHMARKS.md: 1.865 mm, 5.516 Hz).
 /// Wheelset spins in the error norm scaled as the simulation scales them.
 #[test]
 fn coach_limit_cycle_on_profiles_within_half_a_percent() {

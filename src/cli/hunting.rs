@@ -17,8 +17,11 @@ use std::path::PathBuf;
 #[derive(Debug, clap::Args)]
 #[command(after_long_help = "\
 How the branches are found: every starting pattern (--pattern) at every starting amplitude \
-(--amplitude) is run at --to; starts that reach the same limit cycle are one branch. Each \
-branch is followed down in steps of --step from the state reached at the speed above; a \
+(--amplitude) is run at --to; starts that reach the same limit cycle are one branch (a start \
+joins another once its periods repeat that one's cycle, and stops there). Each branch is \
+followed down in steps of --step, each speed started from the state at which the run above \
+first repeated its periods, so that it runs while the one above confirms its envelope (the \
+speeds overlap on every core; the answer does not depend on the number of threads); a \
 speed that derails is reported and the next one starts afresh. Where a branch dies, \
 bisection narrows its fold to --resolution, each trial starting from the lowest living state; \
 a speed that died after a jump from far above is run again from the final living state \

@@ -147,9 +147,10 @@ impl Dopri5 {
         self.drive(f, t0, t1, x, tol, &mut |_: &mut Self, _: f64, _: f64, _: &[f64]| false).map(|_| ())
     }
 
-    /// Integrates from `t0` towards `t1` with the steps the error control
-    /// chooses (landing only on `t1`), and hands `on_sample` the state at
-    /// every `t0 + k·dt` (k = 1, 2, …, up to `t1`) from the method's
+    /// Integrates from `span.start` (t0) towards `span.end` (t1) with the
+    /// steps the error control chooses (landing only on t1), and hands
+    /// `on_sample` the state at
+    /// every `t0 + k·dt` (k = 1, 2, …, up to t1) from the method's
     /// continuous extension (4th order, Hairer, Nørsett & Wanner's for
     /// DOPRI5): a caller that only watches the motion at a fixed rate does
     /// not cut the steps at every sample. When `on_sample(t, x)` returns
@@ -160,8 +161,7 @@ impl Dopri5 {
     pub fn integrate_sampled<F, S>(
         &mut self,
         f: &mut F,
-        t0: f64,
-        t1: f64,
+        span: std::ops::Range<f64>,
         dt: f64,
         x: &mut [f64],
         tol: Tolerance,
@@ -171,6 +171,7 @@ impl Dopri5 {
         F: FnMut(f64, &[f64], &mut [f64]),
         S: FnMut(f64, &[f64]) -> bool,
     {
+        let (t0, t1) = (span.start, span.end);
         if !(dt > 0.0) {
             return Ok(None);
         }
@@ -223,7 +224,15 @@ impl Dopri5 {
     /// `accepted(self, t, h, x_old)` is called (the new state in `tmp`)
     /// before `x` is updated; when it returns true the loop stops there
     /// (Ok(true)).
-    fn drive<F, H>(&mut self, f: &mut F, t0: f64, t1: f64, x: &mut [f64], tol: Tolerance, accepted: &mut H) -> Result<bool, IntegrationError>
+    fn drive<F, H>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64],
+        tol: Tolerance,
+        accepted: &mut H,
+    ) -> Result<bool, IntegrationError>
     where
         F: FnMut(f64, &[f64], &mut [f64]),
         H: FnMut(&mut Self, f64, f64, &[f64]) -> bool,
@@ -387,7 +396,7 @@ mod tests {
         let mut s = Dopri5::new(2);
         let (mut count, mut worst) = (0usize, 0.0f64);
         let end = s
-            .integrate_sampled(&mut f, 0.0, 1.0, 1e-3, &mut x, tol, &mut |t, y| {
+            .integrate_sampled(&mut f, 0.0..1.0, 1e-3, &mut x, tol, &mut |t, y| {
                 count += 1;
                 worst = worst.max((y[0] - exact(t)).abs());
                 true
@@ -401,7 +410,7 @@ mod tests {
         let mut x = vec![1.0, 0.0];
         let mut k = 0;
         let end = Dopri5::new(2)
-            .integrate_sampled(&mut f, 0.0, 1.0, 1e-3, &mut x, tol, &mut |_, _| {
+            .integrate_sampled(&mut f, 0.0..1.0, 1e-3, &mut x, tol, &mut |_, _| {
                 k += 1;
                 k < 437
             })

@@ -161,7 +161,12 @@ impl Board {
                 if !ci.outcome.alive() {
                     continue;
                 }
-                match self.joins.get(&i).copied().or_else(|| kept.iter().copied().find(|&j| self.record(j, d).is_some_and(|cj| same_cycle(ci, cj)))) {
+                match self
+                    .joins
+                    .get(&i)
+                    .copied()
+                    .or_else(|| kept.iter().copied().find(|&j| self.record(j, d).is_some_and(|cj| same_cycle(ci, cj))))
+                {
                     Some(j) => found.push((i, j)),
                     None => kept.push(i),
                 }

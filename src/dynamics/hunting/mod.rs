@@ -20,26 +20,31 @@
 //! # Method
 //! 1. Every start is run at the highest speed, then each is followed down
 //!    the speed grid (`v_high`, `v_high − step`, …, `v_low`), each speed
-//!    started from the state reached at the one above, so that the run stays
-//!    on its branch. The runs of one speed go in parallel.
-//! 2. After each speed, branches that reached the same limit cycle there
-//!    (frequency within 1 %, every watched amplitude within 2 % of the
-//!    largest) merge: the one of the lower index goes on, the other records
-//!    where it joined. A start that derails is a result ("derails at
-//!    200 m/s"): the next speed down starts afresh from its pattern. A fresh
-//!    start that decays ends its pattern (no branch).
+//!    started from the state of the run above at its *handoff* — the first
+//!    instant its periods repeated ([`Cycle::handoff`]) — so that the run
+//!    stays on its branch. The run above then only confirms its envelope
+//!    while the next speed already runs: the speeds of a branch overlap,
+//!    and with the starts they keep every thread busy (`continuation.rs`).
+//! 2. Branches that reach the same limit cycle at a speed (frequency within
+//!    1 %, every watched amplitude within 2 % of the largest, compared at
+//!    their handoffs) merge: the one of the lower index goes on, the other
+//!    records where it joined and stops. A start that derails is a result
+//!    ("derails at 200 m/s"): the next speed down starts afresh from its
+//!    pattern. A fresh start that decays ends its pattern (no branch).
 //! 3. Where a branch decays, bisection between its lowest living speed and
 //!    the decayed one (each trial from the state at the current living end,
 //!    no speed run twice) narrows its fold to `resolution`.
 //! 4. The nonlinear critical speed is the lowest fold of all branches; a
 //!    branch still alive at `v_low` means the critical speed lies below it.
-//!    Branches run in parallel; each branch's work is sequential, so the
-//!    result does not depend on the number of threads.
+//!    What every run starts from and every decision are fixed by the runs'
+//!    results, not by the order the threads finish them in, so the result
+//!    does not depend on the number of threads.
 //!
 //! # Judging a run
 //! At each speed the equations are integrated and every watched coordinate
 //! (each wheelset's and body's lateral displacement) is sampled every
-//! [`Settle::sample_step`]. Periods run between upward zero crossings of the
+//! [`Settle::sample_step`] (from the integrator's continuous extension:
+//! the steps are the error control's, not cut at the samples). Periods run between upward zero crossings of the
 //! observed coordinate (the one hunting most); a period's amplitude is half
 //! its peak-to-peak excursion. A run has
 //! * *settled* (a limit cycle) when the last [`Settle::periods`] amplitudes
@@ -119,9 +124,9 @@ impl Options {
     /// hunting share 0.2, [`Settle::default`], rel 1e-6 / abs 1e-9 (the
     /// simulation's default; the spins' absolute part scaled by
     /// [`NonlinearModel::abs_tolerance_scales`]). On the Manchester coach's
-    /// diagram from 120 to 40 m/s this gives the branches, merges and fold
-    /// of rel 1e-8, amplitudes within 0.1 % and frequencies within 0.03 %
-    /// (BENCHMARKS.md), at a third of the time.
+    /// diagram from 120 to 40 m/s this gives the branches and merges of rel
+    /// 1e-8, the grid's amplitudes within 0.3 % and the fold within one
+    /// bisection step (BENCHMARKS.md), at a quarter of the time.
     pub fn new(v_low: f64, v_high: f64, amplitudes: Vec<f64>) -> Options {
         Options {
             v_low,

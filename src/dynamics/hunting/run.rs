@@ -294,7 +294,7 @@ pub(super) fn run_watched(
     while first < samples {
         let last = (first + CHUNK).min(samples);
         let (ta, tb) = (first as f64 * h, last as f64 * h);
-        match solver.integrate_sampled(&mut rhs, ta, tb, h, x, spec.tolerance, &mut sample) {
+        match solver.integrate_sampled(&mut rhs, ta..tb, h, x, spec.tolerance, &mut sample) {
             Ok(None) => first = last,
             Ok(Some(_)) => break,
             Err(e) => {
