@@ -155,3 +155,25 @@ fn a_jump_is_smeared_without_overshoot() {
         last = r;
     }
 }
+
+/// `eval_levers` (what the nonlinear model's right-hand side reads) gives
+/// exactly `eval`'s roll slope, axle positions and range flag, at rows,
+/// between them, at a jump and outside the table on both sides.
+#[test]
+fn the_levers_are_evals_numbers_bit_for_bit() {
+    let jump = |y: f64| if y < 1.3e-3 { (3e2 * y).sin() * 1e-3 } else { 2e-3 + y * y };
+    for f in [&(|y: f64| (3e2 * y).sin() * 1e-3) as &dyn Fn(f64) -> f64, &jump] {
+        let t = table(f, &zero);
+        let mut checked = 0;
+        for k in -700..=700 {
+            let y = k as f64 * 0.937e-5;
+            let (full, lean) = (t.eval(y), t.eval_levers(y));
+            assert_eq!(lean.roll_slope.to_bits(), full.roll_slope.to_bits(), "roll slope at {y}");
+            assert_eq!(lean.axle_y[0].to_bits(), full.row.axle_y_left.to_bits(), "left at {y}");
+            assert_eq!(lean.axle_y[1].to_bits(), full.row.axle_y_right.to_bits(), "right at {y}");
+            assert_eq!(lean.in_range, full.in_range, "range at {y}");
+            checked += usize::from(!full.in_range);
+        }
+        assert!(checked > 100, "points outside the table were checked");
+    }
+}

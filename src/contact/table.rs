@@ -230,6 +230,19 @@ pub struct ContactState {
     pub in_range: bool,
 }
 
+/// What the nonlinear model's right-hand side reads of the single-point
+/// contact functions at one y ([`ContactTable::eval_levers`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Levers {
+    /// dφ/dy on the interval, rad/m (as [`ContactState::roll_slope`]).
+    pub roll_slope: f64,
+    /// Lateral distance of the left and right contact from the wheelset
+    /// centre along the axle, m (the row's `axle_y_left`, `axle_y_right`).
+    pub axle_y: [f64; 2],
+    /// False when y was outside the table and the end row was used.
+    pub in_range: bool,
+}
+
 /// Minimum jump of the wheel contact position that counts as a jump, m.
 const JUMP_MIN: f64 = 5e-4;
 
@@ -324,6 +337,41 @@ impl ContactTable {
             roll_slope: slope(|r| r.roll),
             z_slope: slope(|r| r.z),
             delta_r_slope: slope(|r| r.r_left - r.r_right),
+            in_range,
+        }
+    }
+
+    /// The numbers of [`ContactTable::eval`] the nonlinear model's
+    /// right-hand side needs besides the contact points (the roll slope,
+    /// the contacts' lateral positions on the axle, whether y is in the
+    /// table), bit for bit the same, without interpolating the other 25
+    /// fields of the row at every call.
+    #[inline]
+    pub fn eval_levers(&self, y: f64) -> Levers {
+        let n = self.rows.len();
+        let Cell { x, xc, i } = self.cell(y, n);
+        let in_range = x >= 0.0 && x <= (n - 1) as f64;
+        let w = if in_range {
+            xc - i as f64
+        } else if x > 0.0 {
+            1.0
+        } else {
+            0.0
+        };
+        let (a, b) = (&self.rows[i], &self.rows[i + 1]);
+        let field = |f: fn(&TableRow) -> f64| match (self.slopes.rows.get(i), self.slopes.rows.get(i + 1)) {
+            (Some(ma), Some(mb)) if self.slopes.rows.len() == n => (f(a), f(b), f(ma), f(mb)),
+            _ => (f(a), f(b), f(b) - f(a), f(b) - f(a)),
+        };
+        let basis = Hermite::at(w);
+        let value = |f: fn(&TableRow) -> f64| {
+            let (fa, fb, ma, mb) = field(f);
+            fa + basis.h01 * (fb - fa) + basis.h10 * ma + basis.h11 * mb
+        };
+        let (ra, rb, rma, rmb) = field(|r| r.roll);
+        Levers {
+            roll_slope: basis.slope(ra, rb, rma, rmb) / self.step,
+            axle_y: [value(|r| r.axle_y_left), value(|r| r.axle_y_right)],
             in_range,
         }
     }

@@ -850,7 +850,7 @@ impl NonlinearModel {
             }
             Geometry::Table(tables) => {
                 let t = &tables[k];
-                let s = t.eval(y_rel);
+                let s = t.eval_levers(y_rel);
                 let pts = t.eval_points(y_rel);
                 let mk = |p: &ContactPoint| Wheel {
                     r: p.r,
@@ -880,7 +880,7 @@ impl NonlinearModel {
                     wheels: [pair(&pts[0]), pair(&pts[1])],
                     roll_slope: s.roll_slope,
                     in_range: s.in_range,
-                    levers: [s.row.axle_y_left.abs(), s.row.axle_y_right.abs()],
+                    levers: [s.axle_y[0].abs(), s.axle_y[1].abs()],
                 }
             }
         }
