@@ -367,6 +367,21 @@ fn the_diagram_does_not_depend_on_the_thread_count() {
     assert!(joined >= 1, "a branch joined another (its run stopped at its handoff)");
 }
 
+/// A panic in a worker (here the progress callback's, called from the
+/// workers) reaches the caller of `search` instead of leaving the other
+/// workers waiting for the run that died.
+#[test]
+fn a_panic_in_the_search_reaches_its_caller() {
+    let d = vehicle::load(CAR).unwrap();
+    let asm = Assembly::new(&d).unwrap();
+    let m = model(&d, &asm);
+    let mut o = Options::new(76.0, 84.0, vec![0.007]);
+    o.step = 4.0;
+    let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| hunting::search(&asm, &m, &o, &|_| panic!("progress refused"))));
+    let payload = caught.expect_err("the search panicked");
+    assert_eq!(payload.downcast_ref::<&str>(), Some(&"progress refused"));
+}
+
 /// A speed that derails is a result, and the search goes on below it: the
 /// S1002/UIC60 coach with a contact table of only ±8 mm runs beyond it in
 /// the 9 mm flange-climbing cycle at 120 m/s ("derails"), while below

@@ -80,6 +80,10 @@ struct Board {
     living: Vec<Option<Cycle>>,
     out: Vec<Followed>,
     ended: Vec<Ended>,
+    /// A worker's panic (a model or progress callback that panicked): the
+    /// others stop, and the search re-raises it instead of waiting forever
+    /// for the run that died.
+    panic: Option<Box<dyn std::any::Any + Send>>,
 }
 
 impl Board {
@@ -251,6 +255,7 @@ impl Search<'_> {
             living: vec![None; n],
             out: vec![Followed::default(); n],
             ended: Vec::new(),
+            panic: None,
         };
         for i in 0..n {
             board.push(i, 0, Start::Pattern);
@@ -263,6 +268,9 @@ impl Search<'_> {
             }
         });
         let board = shared.0.into_inner().unwrap_or_else(|e| e.into_inner());
+        if let Some(payload) = board.panic {
+            std::panic::resume_unwind(payload);
+        }
         (board.out, board.ended)
     }
 
@@ -274,6 +282,10 @@ impl Search<'_> {
             let task = {
                 let mut b = lock_board(lock);
                 loop {
+                    if b.panic.is_some() {
+                        wake.notify_all();
+                        return;
+                    }
                     if let Some(t) = b.pop() {
                         b.running += 1;
                         break t;
@@ -285,16 +297,26 @@ impl Search<'_> {
                     b = wake.wait(b).unwrap_or_else(|e| e.into_inner());
                 }
             };
-            let result = self.run_task(&task, starts, speeds, &mut |h: &Cycle| {
-                let mut b = lock_board(lock);
-                if !task.cancel.load(Ordering::Relaxed) {
-                    b.handed_off(&task, h, speeds.len());
-                    b.decide(speeds, starts, self.progress);
-                    wake.notify_all();
-                }
-            });
+            let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                self.run_task(&task, starts, speeds, &mut |h: &Cycle| {
+                    let mut b = lock_board(lock);
+                    if !task.cancel.load(Ordering::Relaxed) {
+                        b.handed_off(&task, h, speeds.len());
+                        b.decide(speeds, starts, self.progress);
+                        wake.notify_all();
+                    }
+                })
+            }));
             let mut b = lock_board(lock);
             b.running -= 1;
+            let result = match result {
+                Ok(r) => r,
+                Err(payload) => {
+                    b.panic.get_or_insert(payload);
+                    wake.notify_all();
+                    return;
+                }
+            };
             if let Some(flag) = b.flags[task.branch].get(&task.level)
                 && Arc::ptr_eq(flag, &task.cancel)
             {
@@ -304,7 +326,11 @@ impl Search<'_> {
                 && !task.cancel.load(Ordering::Relaxed)
             {
                 b.finish(&task, c, speeds.len());
-                b.decide(speeds, starts, self.progress);
+                // The progress callback runs in here: a panic in it stops
+                // the search the same way.
+                if let Err(payload) = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| b.decide(speeds, starts, self.progress))) {
+                    b.panic.get_or_insert(payload);
+                }
             }
             wake.notify_all();
         }
