@@ -183,8 +183,12 @@ impl Dopri5 {
         let mut hook = |me: &mut Self, t: f64, h: f64, x_old: &[f64]| {
             me.set_dense(h, x_old);
             loop {
+                // A sample within a billionth of a sample step of the
+                // step's end is this step's: `t0 + k·dt` and the end of a
+                // landing step (t1) may differ by rounding in t, which can
+                // exceed any share of a small step.
                 let ts = t0 + next as f64 * dt;
-                if ts > t + h * (1.0 + 1e-12) || ts > t1 + 1e-12 * dt {
+                if ts > (t + h).min(t1) + 1e-9 * dt {
                     return false;
                 }
                 let theta = ((ts - t) / h).clamp(0.0, 1.0);
@@ -418,6 +422,36 @@ mod tests {
         let t = end.expect("stopped at a sample");
         assert!((t - 0.437).abs() < 1e-12, "{t}");
         assert!((x[0] - exact(0.437)).abs() < 2e-6, "{} vs {}", x[0], exact(0.437));
+    }
+
+    /// A long run sampled in chunks, as a hunting run is (500 samples per
+    /// call, up to 28 s): every sample arrives once, also where a chunk's
+    /// end lands on a sample and rounding puts the two a few ulps apart.
+    #[test]
+    fn chunked_sampling_loses_no_sample() {
+        let mut f = |_t: f64, x: &[f64], d: &mut [f64]| {
+            d[0] = x[1];
+            d[1] = -4e6 * x[0];
+        };
+        // Steps of ≈ 0.1 ms, samples every 0.7 ms (not a binary fraction).
+        let (h, chunk) = (7e-4, 500usize);
+        let mut x = vec![1.0, 0.0];
+        let mut s = Dopri5::new(2);
+        let mut times = Vec::new();
+        for c in 0..80 {
+            let (ta, tb) = ((c * chunk) as f64 * h, ((c + 1) * chunk) as f64 * h);
+            let end = s
+                .integrate_sampled(&mut f, ta..tb, h, &mut x, Tolerance::default(), &mut |t, _| {
+                    times.push(t);
+                    true
+                })
+                .unwrap();
+            assert_eq!(end, None);
+        }
+        assert_eq!(times.len(), 80 * chunk);
+        for (k, t) in times.iter().enumerate() {
+            assert!((t - (k + 1) as f64 * h).abs() < 1e-9, "sample {k} at {t}");
+        }
     }
 
     /// A component with a larger absolute-tolerance scale is held to that
