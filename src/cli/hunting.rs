@@ -208,10 +208,21 @@ fn search(
     let bar = Bar::new("hunting", starts * levels, "runs", quiet);
     let runs = std::sync::atomic::AtomicUsize::new(0);
     let report = |p: Progress| {
-        let Progress::Run { branch, start, cycle: c, refine } = p;
+        let Progress::Run { branch, start, cycle: c, refine, joins } = p;
         let el = started.elapsed().as_secs_f64();
         let what = if refine { "bisection" } else { "" };
-        bar.println(format!("[{el:6.1} s] start {:>2} ({:<10}) {what:>9} {:7.2} m/s: {}", branch + 1, start.name(), c.speed, describe(c)));
+        let line = match joins {
+            // Stopped once its periods repeated the other start's cycle.
+            Some(j) => format!(
+                "reaches the cycle of start {} (largest amplitude {:.3} mm, {:.3} Hz) after {:.1} s and joins it",
+                j + 1,
+                c.amplitudes.iter().copied().fold(0.0, f64::max) * 1e3,
+                c.frequency_hz,
+                c.time
+            ),
+            None => describe(c),
+        };
+        bar.println(format!("[{el:6.1} s] start {:>2} ({:<10}) {what:>9} {:7.2} m/s: {line}", branch + 1, start.name(), c.speed));
         let done = runs.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
         if done > starts * levels {
             bar.set_total(done + 1);

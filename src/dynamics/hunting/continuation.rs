@@ -219,7 +219,8 @@ impl Board {
                         c
                     }
                 };
-                progress(Progress::Run { branch: i, start: starts[i].kind, cycle: &c, refine: false });
+                let joins = self.joins.get(&i).copied();
+                progress(Progress::Run { branch: i, start: starts[i].kind, cycle: &c, refine: false, joins });
                 self.out[i].runs.push(c);
                 self.handoffs[i].remove(&d);
                 self.results[i].remove(&d);

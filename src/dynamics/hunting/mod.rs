@@ -262,6 +262,9 @@ pub enum Progress<'a> {
         cycle: &'a Cycle,
         /// True during bisection.
         refine: bool,
+        /// The branch (an index) whose cycle this run reached, where the
+        /// branch joins another there (the run then stopped at its handoff).
+        joins: Option<usize>,
     },
 }
 
@@ -468,7 +471,7 @@ impl Search<'_> {
     /// One refinement run at `speed` from the living state `alive`.
     fn trial(&self, index: usize, p: &Pattern, speed: f64, alive: &Cycle, runs: &mut Vec<Cycle>) -> Cycle {
         let c = self.run(speed, &alive.state, largest(&alive.amplitudes), alive.amplitude);
-        (self.progress)(Progress::Run { branch: index, start: p.kind, cycle: &c, refine: true });
+        (self.progress)(Progress::Run { branch: index, start: p.kind, cycle: &c, refine: true, joins: None });
         runs.push(c.clone());
         c
     }
