@@ -314,15 +314,7 @@ impl ContactTable {
     #[inline]
     pub fn eval(&self, y: f64) -> ContactState {
         let n = self.rows.len();
-        let Cell { x, xc, i } = self.cell(y, n);
-        let in_range = x >= 0.0 && x <= (n - 1) as f64;
-        let w = if in_range {
-            xc - i as f64
-        } else if x > 0.0 {
-            1.0
-        } else {
-            0.0
-        };
+        let (i, w, in_range) = self.row_position(y);
         let (a, b) = (&self.rows[i], &self.rows[i + 1]);
         let (ma, mb) = slopes_at(&self.slopes.rows, n, a, b, i);
         let basis = Hermite::at(w);
@@ -349,15 +341,7 @@ impl ContactTable {
     #[inline]
     pub fn eval_levers(&self, y: f64) -> Levers {
         let n = self.rows.len();
-        let Cell { x, xc, i } = self.cell(y, n);
-        let in_range = x >= 0.0 && x <= (n - 1) as f64;
-        let w = if in_range {
-            xc - i as f64
-        } else if x > 0.0 {
-            1.0
-        } else {
-            0.0
-        };
+        let (i, w, in_range) = self.row_position(y);
         let (a, b) = (&self.rows[i], &self.rows[i + 1]);
         let field = |f: fn(&TableRow) -> f64| match (self.slopes.rows.get(i), self.slopes.rows.get(i + 1)) {
             (Some(ma), Some(mb)) if self.slopes.rows.len() == n => (f(a), f(b), f(ma), f(mb)),
@@ -393,6 +377,24 @@ impl ContactTable {
         let (a, b) = (&self.points[i], &self.points[i + 1]);
         let (ma, mb) = slopes_at(&self.slopes.points, n, a, b, i);
         Hermite::at(xc - i as f64).value(a, b, &ma, &mb)
+    }
+
+    /// Where `y` lies among the contact-function rows: the interval's first
+    /// row, the position in it (0 or 1 beyond either end: the end row), and
+    /// whether y is inside the table.
+    #[inline]
+    fn row_position(&self, y: f64) -> (usize, f64, bool) {
+        let n = self.rows.len();
+        let Cell { x, xc, i } = self.cell(y, n);
+        let in_range = x >= 0.0 && x <= (n - 1) as f64;
+        let w = if in_range {
+            xc - i as f64
+        } else if x > 0.0 {
+            1.0
+        } else {
+            0.0
+        };
+        (i, w, in_range)
     }
 
     /// Where `y` lies on the table's grid of `n` ≥ 2 rows (the contact

@@ -24,9 +24,8 @@
 //! results, never by how the work was scheduled, so the diagram does not
 //! depend on the number of threads.
 
-use super::run::{Cycle, Outcome, RunSpec, run_watched};
+use super::run::{Cycle, Outcome, run_watched};
 use super::{Pattern, Progress, Search, largest, same_cycle};
-use crate::dynamics::nonlinear::linearise;
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex};
@@ -344,17 +343,7 @@ impl Search<'_> {
             Start::Pattern => (p.state.clone(), self.observed_of(&p.state), p.amplitude),
             Start::From(c) => (c.state.clone(), largest(&c.amplitudes), c.amplitude),
         };
-        let speed = speeds[task.level];
-        let spec = RunSpec {
-            speed,
-            mu: self.opts.mu,
-            watch: &self.watch.index,
-            observed,
-            reference,
-            centre_stable: linearise::centre_is_stable(self.model, speed, self.opts.mu),
-            settle: &self.opts.settle,
-            tolerance: self.opts.tolerance,
-        };
+        let spec = self.spec(speeds[task.level], observed, reference);
         run_watched(self.model, &spec, &mut x, on_handoff, &|| task.cancel.load(Ordering::Relaxed))
     }
 }

@@ -398,19 +398,24 @@ struct Search<'a> {
 }
 
 impl Search<'_> {
-    /// Runs at `speed` from `x` with decay judged against `reference`.
-    fn run(&self, speed: f64, x: &[f64], observed: usize, reference: f64) -> Cycle {
-        let centre_stable = linearise::centre_is_stable(self.model, speed, self.opts.mu);
-        let spec = RunSpec {
+    /// What a run at `speed` observing watched coordinate `observed`, with
+    /// decay judged against `reference` (m), needs.
+    fn spec(&self, speed: f64, observed: usize, reference: f64) -> RunSpec<'_> {
+        RunSpec {
             speed,
             mu: self.opts.mu,
             watch: &self.watch.index,
             observed,
             reference,
-            centre_stable,
+            centre_stable: linearise::centre_is_stable(self.model, speed, self.opts.mu),
             settle: &self.opts.settle,
             tolerance: self.opts.tolerance,
-        };
+        }
+    }
+
+    /// Runs at `speed` from `x` with decay judged against `reference`.
+    fn run(&self, speed: f64, x: &[f64], observed: usize, reference: f64) -> Cycle {
+        let spec = self.spec(speed, observed, reference);
         let mut x = x.to_vec();
         run_at(self.model, &spec, &mut x)
     }
