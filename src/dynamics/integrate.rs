@@ -153,7 +153,8 @@ impl Dopri5 {
     /// every `t0 + k·dt` (k = 1, 2, …, up to t1) from the method's
     /// continuous extension (4th order, Hairer, Nørsett & Wanner's for
     /// DOPRI5): a caller that only watches the motion at a fixed rate does
-    /// not cut the steps at every sample. When `on_sample(t, x)` returns
+    /// not cut the steps at every sample (a `dt` that is not > 0 gives no
+    /// samples: a plain [`Dopri5::integrate`]). When `on_sample(t, x)` returns
     /// false the integration stops there with `x` the state at that sample
     /// (Ok(Some(t))); Ok(None) when `t1` was reached. The step size is kept
     /// as with [`Dopri5::integrate`], so a later call continues (after a stop
@@ -172,8 +173,10 @@ impl Dopri5 {
         S: FnMut(f64, &[f64]) -> bool,
     {
         let (t0, t1) = (span.start, span.end);
+        // No sample interval (0, negative or NaN): integrate without samples
+        // rather than leave x where it was as if t1 had been reached.
         if !(dt > 0.0) {
-            return Ok(None);
+            return self.integrate(f, t0, t1, x, tol).map(|_| None);
         }
         let n = x.len();
         self.dense.resize(n, [0.0; 5]);
@@ -451,6 +454,26 @@ mod tests {
         assert_eq!(times.len(), 80 * chunk);
         for (k, t) in times.iter().enumerate() {
             assert!((t - (k + 1) as f64 * h).abs() < 1e-9, "sample {k} at {t}");
+        }
+    }
+
+    /// A sample interval that is not > 0 gives no samples but still
+    /// integrates to the end, like `integrate`.
+    #[test]
+    fn no_sample_interval_still_integrates() {
+        let mut f = |_t: f64, x: &[f64], d: &mut [f64]| d[0] = -x[0];
+        for dt in [0.0, -1e-3, f64::NAN] {
+            let mut x = vec![1.0];
+            let mut called = false;
+            let end = Dopri5::new(1)
+                .integrate_sampled(&mut f, 0.0..1.0, dt, &mut x, Tolerance::default(), &mut |_, _| {
+                    called = true;
+                    true
+                })
+                .unwrap();
+            assert_eq!(end, None);
+            assert!(!called, "dt {dt}: no samples");
+            assert!((x[0] - (-1.0f64).exp()).abs() < 1e-7, "dt {dt}: x(1) = {}", x[0]);
         }
     }
 

@@ -126,7 +126,7 @@ impl Options {
     /// [`NonlinearModel::abs_tolerance_scales`]). On the Manchester coach's
     /// diagram from 120 to 40 m/s this gives the branches and merges of rel
     /// 1e-8, the grid's amplitudes within 0.3 % and the fold within one
-    /// bisection step (BENCHMARKS.md), at a quarter of the time.
+    /// bisection step (BENCHMARKS.md), at a third of the CPU time.
     pub fn new(v_low: f64, v_high: f64, amplitudes: Vec<f64>) -> Options {
         Options {
             v_low,
