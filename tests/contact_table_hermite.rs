@@ -177,3 +177,54 @@ fn the_levers_are_evals_numbers_bit_for_bit() {
         assert!(checked > 100, "points outside the table were checked");
     }
 }
+
+/// `eval_lean` (the points as the nonlinear model's right-hand side reads
+/// them): gap, radius, angle, lever and Hertz shape are `eval_points`'
+/// bit for bit; sin δ and cos δ, interpolated as fields of their own, are
+/// a unit vector, equal to sin and cos of the row's δ at the rows, within
+/// the interpolation's error of the exact sin and cos of a smooth δ(y)
+/// between them, and monotone between the two angles across a jump of δ.
+#[test]
+fn the_lean_points_are_the_points_with_their_sine_and_cosine() {
+    let smooth = |y: f64| 0.2 + 0.1 * (3e2 * y).sin(); // δ = 0.03 + gap in `point`
+    let jump = |y: f64| if y < 1.3e-3 { 0.02 } else { 1.05 };
+    for (k, gap) in [&smooth as &dyn Fn(f64) -> f64, &jump].into_iter().enumerate() {
+        let t = table(&zero, gap);
+        let (mut worst, mut worst_delta): (f64, f64) = (0.0, 0.0);
+        for i in -700..=700 {
+            let y = i as f64 * 0.937e-5;
+            let (full, lean) = (t.eval_points(y), t.eval_lean(y));
+            for (f, l) in full.iter().flat_map(|p| [p.tread, p.flange]).zip(lean.iter().flat_map(|p| [p.tread, p.flange])) {
+                for (a, b, what) in [(l.gap, f.gap, "gap"), (l.r, f.r, "r"), (l.delta, f.delta, "delta"), (l.axle_y, f.axle_y, "axle_y")] {
+                    assert_eq!(a.to_bits(), b.to_bits(), "{what} at {y}");
+                }
+                assert_eq!(l.hertz, f.hertz, "Hertz shape at {y}");
+                assert!((l.sin_delta.hypot(l.cos_delta) - 1.0).abs() < 1e-15, "unit vector at {y}");
+                if k == 0 {
+                    // δ(y) exactly: 0.03 + the gap function.
+                    let d = 0.03 + gap(y.clamp(-(HALF as f64) * STEP, HALF as f64 * STEP));
+                    let d = if f.gap == 0.0 { 0.03 } else { d };
+                    worst = worst.max((l.sin_delta - d.sin()).abs()).max((l.cos_delta - d.cos()).abs());
+                    worst_delta = worst_delta.max((f.delta - d).abs());
+                } else {
+                    // Between the rows' angles (0.03 + the gap: 0.05 and 1.08 rad for the flange point, 0.03 for the tread), never beyond them.
+                    assert!(l.sin_delta >= 0.03_f64.sin() - 1e-15 && l.sin_delta <= 1.08_f64.sin() + 1e-15, "{y}: {}", l.sin_delta);
+                }
+            }
+        }
+        for j in 0..=2 * HALF {
+            let y = (j as f64 - HALF as f64) * STEP;
+            for (l, f) in t.eval_lean(y).iter().zip(t.eval_points(y).iter()) {
+                assert!((l.flange.sin_delta - f.flange.delta.sin()).abs() <= 2e-16, "row {j}");
+                assert!((l.flange.cos_delta - f.flange.delta.cos()).abs() <= 2e-16, "row {j}");
+            }
+        }
+        if k == 0 {
+            // sin and cos have slopes of at most 1 in δ: interpolated as
+            // fields they may be no worse than the interpolated δ itself
+            // (whose limited slopes flatten the extrema: ≈ h²·δ''/8 there).
+            assert!(worst > 0.0 && worst <= 1.1 * worst_delta, "sin/cos {worst} against δ {worst_delta}");
+            assert!(worst_delta < 2e-5, "δ {worst_delta}");
+        }
+    }
+}

@@ -113,8 +113,9 @@ fn load_moves_onto_the_flange_through_two_point_contact() {
         last_share = share;
         // The vertical loads of the two points add up to Q: with the flange
         // side's share carried at its angle, the rest at the tread's.
-        let pts = t_pts.eval_points(y)[0];
-        let expected_normal = l.flange_load / pts.flange.delta.cos() + (l.q - l.flange_load) / pts.tread.delta.cos();
+        // (cos δ as the model reads it: interpolated with the table's points.)
+        let pts = t_pts.eval_lean(y)[0];
+        let expected_normal = l.flange_load / pts.flange.cos_delta + (l.q - l.flange_load) / pts.tread.cos_delta;
         assert!((l.normal - expected_normal).abs() < 1e-9 * l.normal, "N {} vs {expected_normal} at y = {y}", l.normal);
         assert!((l.q - q).abs() < 1e-9 * q);
     }

@@ -93,6 +93,31 @@ impl HertzShape {
         let (a, b) = (self.m_x * c, self.m_y * c);
         HertzContact { a, b, approach: self.approach_factor * n / (e_star * c), max_pressure: 1.5 * n / (std::f64::consts::PI * a * b) }
     }
+
+    /// The contact's stiffness K in Hertz's law N = K·δ^{3/2} (N/m^{3/2})
+    /// for contact modulus `e_star` (Pa): from δ = factor·N/(E*·c) and
+    /// c³ = 3N/(4E*(A+B)), K = (E*/factor)·√(3/(4·factor·(A+B))) — a
+    /// square root where [`HertzShape::load`] needs a cube root. Zero for a
+    /// degenerate shape or modulus.
+    pub fn stiffness(&self, e_star: f64) -> f64 {
+        let k = (e_star / self.approach_factor) * (3.0 / (4.0 * self.approach_factor * self.curvature_sum)).sqrt();
+        if k.is_finite() && k > 0.0 { k } else { 0.0 }
+    }
+
+    /// The loaded contact at approach `delta` (m) instead of at a load: c =
+    /// √(3δ/(4·factor·(A+B))), N = 4E*(A+B)c³/3 (the inverse of
+    /// [`HertzShape::load`], without a cube root). Returns the contact and
+    /// its normal force N; a zero patch and N = 0 for δ ≤ 0.
+    pub fn at_approach(&self, delta: f64, e_star: f64) -> (HertzContact, f64) {
+        let zero = HertzContact { a: 0.0, b: 0.0, approach: 0.0, max_pressure: 0.0 };
+        if !(delta > 0.0 && e_star > 0.0 && delta.is_finite() && e_star.is_finite()) {
+            return (zero, 0.0);
+        }
+        let c = (3.0 * delta / (4.0 * self.approach_factor * self.curvature_sum)).sqrt();
+        let n = 4.0 * e_star * self.curvature_sum * c * c * c / 3.0;
+        let (a, b) = (self.m_x * c, self.m_y * c);
+        (HertzContact { a, b, approach: delta, max_pressure: 1.5 * n / (std::f64::consts::PI * a * b) }, n)
+    }
 }
 
 /// Solves `((1/β²)E − K)/(K − E) = ratio` (ratio ≥ 1) for β = minor/major.
@@ -196,6 +221,30 @@ pub fn hertz(k_x: f64, k_y: f64, n: f64, e: f64, nu: f64) -> Result<HertzContact
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `stiffness` and `at_approach` against `load` (the cube-root form,
+    /// Hertz's δ ∝ N^{2/3}): N = K·δ^{3/2} at the approach `load` gives,
+    /// and `at_approach` of that approach returns the load and semi-axes.
+    #[test]
+    fn the_approach_form_inverts_the_load_form() {
+        let e_star = 1.15e11;
+        for (kx, ky) in [(2.2, 2.2), (2.17, 0.4), (2.4, 30.0), (0.05, 2.1)] {
+            let shape = HertzShape::from_curvatures(kx, ky).unwrap();
+            let k = shape.stiffness(e_star);
+            for n in [1.0, 5e3, 6.5e4, 2.4e5] {
+                let by_load = shape.load(n, e_star);
+                let rel = |a: f64, b: f64| ((a - b) / b).abs();
+                assert!(rel(k * by_load.approach.powf(1.5), n) < 1e-12, "K·δ^1.5 at {kx}, {ky}, {n} N");
+                let (c, m) = shape.at_approach(by_load.approach, e_star);
+                assert!(rel(m, n) < 1e-12 && rel(c.a, by_load.a) < 1e-12 && rel(c.b, by_load.b) < 1e-12, "{c:?} {by_load:?}");
+                assert!(rel(c.max_pressure, by_load.max_pressure) < 1e-12);
+            }
+        }
+        let shape = HertzShape::from_curvatures(2.0, 3.0).unwrap();
+        assert_eq!(shape.at_approach(0.0, e_star).1, 0.0);
+        assert_eq!(shape.at_approach(-1e-6, e_star).0.a, 0.0);
+        assert_eq!(shape.at_approach(f64::NAN, e_star).1, 0.0);
+    }
 
     /// The previous solver, bisection in ln β to 1e-15, kept as the
     /// reference.

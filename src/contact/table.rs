@@ -213,6 +213,9 @@ pub struct ContactTable {
 struct Slopes {
     rows: Vec<TableRow>,
     points: Vec<[PointPair; 2]>,
+    /// The point pairs' lean form per row ([`ContactTable::eval_lean`]) and its slopes.
+    lean: Vec<[LeanPair; 2]>,
+    lean_slopes: Vec<[LeanPair; 2]>,
 }
 
 /// A contact-function state interpolated at one y (no allocation).
@@ -241,6 +244,53 @@ pub struct Levers {
     pub axle_y: [f64; 2],
     /// False when y was outside the table and the end row was used.
     pub in_range: bool,
+}
+
+/// What the nonlinear model's right-hand side reads of one candidate point
+/// ([`ContactTable::eval_lean`]): the point's gap, radius, contact angle
+/// with its sine and cosine, lever and Hertz shape. The sine and cosine
+/// are interpolated as fields of their own (from the rows' sin δ and cos δ)
+/// and scaled back to a unit vector, so that the right-hand side needs no
+/// trigonometric function per point; between rows they differ from sin and
+/// cos of the interpolated δ by the interpolation's error.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LeanPoint {
+    /// As [`ContactPoint::gap`], m.
+    pub gap: f64,
+    /// As [`ContactPoint::r`], m.
+    pub r: f64,
+    /// As [`ContactPoint::delta`], rad.
+    pub delta: f64,
+    /// sin δ, interpolated from the rows' sin δ.
+    pub sin_delta: f64,
+    /// cos δ, interpolated from the rows' cos δ.
+    pub cos_delta: f64,
+    /// As [`ContactPoint::axle_y`], m.
+    pub axle_y: f64,
+    /// As [`ContactPoint::hertz`].
+    pub hertz: HertzShape,
+}
+
+impl LeanPoint {
+    fn of(p: &ContactPoint) -> Self {
+        let (sin_delta, cos_delta) = p.delta.sin_cos();
+        Self { gap: p.gap, r: p.r, delta: p.delta, sin_delta, cos_delta, axle_y: p.axle_y, hertz: p.hertz }
+    }
+}
+
+/// The lean form of a [`PointPair`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LeanPair {
+    /// The field-side point.
+    pub tread: LeanPoint,
+    /// The flange-side point.
+    pub flange: LeanPoint,
+}
+
+impl LeanPair {
+    fn of(p: &PointPair) -> Self {
+        Self { tread: LeanPoint::of(&p.tread), flange: LeanPoint::of(&p.flange) }
+    }
 }
 
 /// Minimum jump of the wheel contact position that counts as a jump, m.
@@ -291,7 +341,9 @@ impl ContactTable {
     /// rows on either side, so a contact jump smeared over one grid step
     /// stays monotone and a gap never dips below its rows.
     pub fn refresh_slopes(&mut self) {
-        self.slopes = Slopes { rows: limited_slopes(&self.rows), points: limited_slopes(&self.points) };
+        let lean: Vec<[LeanPair; 2]> = self.points.iter().map(|[l, r]| [LeanPair::of(l), LeanPair::of(r)]).collect();
+        let lean_slopes = limited_slopes(&lean);
+        self.slopes = Slopes { rows: limited_slopes(&self.rows), points: limited_slopes(&self.points), lean, lean_slopes };
     }
 
     /// Half range ymax of the table, m.
@@ -377,6 +429,35 @@ impl ContactTable {
         let (a, b) = (&self.points[i], &self.points[i + 1]);
         let (ma, mb) = slopes_at(&self.slopes.points, n, a, b, i);
         Hermite::at(xc - i as f64).value(a, b, &ma, &mb)
+    }
+
+    /// What the nonlinear model's right-hand side reads of both candidate
+    /// points of the left and right wheel at `y` ([`LeanPoint`]): the
+    /// fields of [`ContactTable::eval_points`] it needs, each interpolated
+    /// the same way (equal to them bit for bit), and sin δ, cos δ
+    /// interpolated from the rows' values (then normalised) in place of
+    /// computing them.
+    #[inline]
+    pub fn eval_lean(&self, y: f64) -> [LeanPair; 2] {
+        let n = self.points.len();
+        if n < 2 || self.slopes.lean.len() != n || self.slopes.lean_slopes.len() != n {
+            let [l, r] = self.eval_points(y);
+            return [LeanPair::of(&l), LeanPair::of(&r)];
+        }
+        let Cell { xc, i, .. } = self.cell(y, n);
+        let (a, b) = (&self.slopes.lean[i], &self.slopes.lean[i + 1]);
+        let (ma, mb) = (&self.slopes.lean_slopes[i], &self.slopes.lean_slopes[i + 1]);
+        let mut out: [LeanPair; 2] = Hermite::at(xc - i as f64).value(a, b, ma, mb);
+        for p in out.iter_mut().flat_map(|w| [&mut w.tread, &mut w.flange]) {
+            // Back onto the unit circle: across a jump of δ between two rows
+            // the interpolated pair is shorter than 1 (the normal's direction
+            // is what the forces need).
+            let norm = (p.sin_delta * p.sin_delta + p.cos_delta * p.cos_delta).sqrt();
+            if norm > 0.0 {
+                (p.sin_delta, p.cos_delta) = (p.sin_delta / norm, p.cos_delta / norm);
+            }
+        }
+        out
     }
 
     /// Where `y` lies among the contact-function rows: the interval's first
@@ -668,13 +749,15 @@ macro_rules! record {
 record!(HertzShape { m_x, m_y, curvature_sum, approach_factor } {});
 record!(ContactPoint { gap, r, delta, axle_y, wheel_y, delta_wheel, curvature_wheel, curvature_rail } { hertz });
 record!(PointPair {} { tread, flange });
+record!(LeanPoint { gap, r, delta, sin_delta, cos_delta, axle_y } { hertz });
+record!(LeanPair {} { tread, flange });
 record!(TableRow {
     y, r_left, r_right, delta_left, delta_right, delta_wheel_left, delta_wheel_right, roll, z,
     curvature_wheel_left, curvature_rail_left, curvature_wheel_right, curvature_rail_right,
     wheel_y_left, rail_y_left, wheel_y_right, rail_y_right, axle_y_left, axle_y_right
 } { hertz_left, hertz_right });
 
-impl Record for [PointPair; 2] {
+impl<T: Record> Record for [T; 2] {
     #[inline(always)]
     fn zip4(a: &Self, b: &Self, c: &Self, d: &Self, f: &impl Fn(f64, f64, f64, f64) -> f64) -> Self {
         [Record::zip4(&a[0], &b[0], &c[0], &d[0], f), Record::zip4(&a[1], &b[1], &c[1], &d[1], f)]

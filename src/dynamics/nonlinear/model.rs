@@ -12,7 +12,7 @@ use crate::contact::hertz;
 use crate::contact::kalker::{self, ContactPatch, CreepCoefficients};
 use crate::contact::profile::ProfileKind;
 use crate::contact::read::read_profile;
-use crate::contact::table::{ContactPoint, ContactTable, PointPair};
+use crate::contact::table::{ContactTable, LeanPair, LeanPoint};
 use crate::dynamics::linear::{GRAVITY, LinearModel, Side};
 use crate::vehicle::{Assembly, ContactSpec, NonlinearElement};
 
@@ -397,6 +397,14 @@ impl WheelPoints {
     fn rigid_index(&self) -> usize {
         usize::from(self.two && self.p[1].gap < self.p[0].gap)
     }
+}
+
+/// A wheel's normal loads on its candidate points (N, along each point's
+/// normal) and, for each loaded point with a Hertz shape, its contact.
+#[derive(Clone, Copy, Default)]
+struct PointLoads {
+    normal: [f64; 2],
+    contact: [Option<hertz::HertzContact>; 2],
 }
 
 /// A wheelset's contact geometry at one lateral displacement relative to
@@ -851,12 +859,12 @@ impl NonlinearModel {
             Geometry::Table(tables) => {
                 let t = &tables[k];
                 let s = t.eval_levers(y_rel);
-                let pts = t.eval_points(y_rel);
-                let mk = |p: &ContactPoint| Wheel {
+                let pts = t.eval_lean(y_rel);
+                let mk = |p: &LeanPoint| Wheel {
                     r: p.r,
                     delta: p.delta,
-                    sin: p.delta.sin(),
-                    cos: p.delta.cos(),
+                    sin: p.sin_delta,
+                    cos: p.cos_delta,
                     r_spin: p.r,
                     l: p.axle_y.abs(),
                     hertz: Some(p.hertz),
@@ -865,7 +873,7 @@ impl NonlinearModel {
                 };
                 // A point with the largest gap is the rigid one repeated (no
                 // second point within reach): reuse it, it carries nothing.
-                let pair = |pp: &PointPair| {
+                let pair = |pp: &LeanPair| {
                     if pp.flange.gap >= NO_POINT {
                         let w = mk(&pp.tread);
                         WheelPoints { p: [w, Wheel { gap: pp.flange.gap, ..w }], two: true }
@@ -889,39 +897,45 @@ impl NonlinearModel {
     /// Shares a wheel's vertical load `q` between its candidate points by
     /// their Hertzian compliance: a common vertical approach d of the wheel,
     /// point i pressed by (d − gap_i)·cos δ_i along its normal, N_i =
-    /// ((d − gap_i) cos δ_i / k_i)^{3/2} with k_i the Hertz approach at 1 N,
-    /// and Σ N_i cos δ_i = q. A single loaded point gets N = q/cos δ exactly.
-    fn normal_loads(&self, pts: &WheelPoints, q: f64) -> [f64; 2] {
+    /// K_i·((d − gap_i) cos δ_i)^{3/2} with K_i the Hertz stiffness, and
+    /// Σ N_i cos δ_i = q. A single loaded point gets N = q/cos δ exactly.
+    /// Each loaded point with a Hertz shape comes with its contact (the
+    /// patch the creep law needs): one cube root per wheel, for the rigid
+    /// point's approach under the whole load, and square roots otherwise.
+    fn normal_loads(&self, pts: &WheelPoints, q: f64) -> PointLoads {
+        let e = self.e_star;
+        let mut out = PointLoads::default();
+        let single = |w: &Wheel| q.max(0.0) / w.cos;
+        let by_load = |w: &Wheel, n: f64| if n > 0.0 { w.hertz.map(|h| h.load(n, e)) } else { None };
+        if !pts.two || !(q > 0.0) {
+            out.normal[0] = single(&pts.p[0]);
+            out.contact[0] = by_load(&pts.p[0], out.normal[0]);
+            return out;
+        }
         let (i0, i1) = (pts.rigid_index(), 1 - pts.rigid_index());
         let (rigid, other) = (&pts.p[i0], &pts.p[i1]);
-        let single = |w: &Wheel| q.max(0.0) / w.cos;
-        if !pts.two || !(q > 0.0) {
-            return [single(&pts.p[0]), 0.0];
-        }
+        out.normal[i0] = single(rigid);
+        out.contact[i0] = by_load(rigid, out.normal[i0]);
         if other.gap >= NO_POINT {
-            return if i0 == 0 { [single(rigid), 0.0] } else { [0.0, single(rigid)] };
-        }
-        let k = |w: &Wheel| w.hertz.map(|h| h.load(1.0, self.e_star).approach).unwrap_or(0.0);
-        let k0 = k(rigid);
-        let mut out = [0.0; 2];
-        out[i0] = single(rigid);
-        if !(k0 > 0.0) {
             return out;
         }
-        // Approach with the rigid point alone: d = gap0 + k0·N^{2/3}/cos δ0.
-        let d_single = rigid.gap + k0 * crate::contact::numeric::cbrt(out[i0] * out[i0]) / rigid.cos;
-        if d_single <= other.gap {
+        // Approach with the rigid point alone: d = gap0 + δ0(N)/cos δ0.
+        let Some(alone) = out.contact[i0] else { return out };
+        let d_single = rigid.gap + alone.approach / rigid.cos;
+        if !(alone.approach > 0.0) || d_single <= other.gap {
             return out;
         }
-        // The other point's compliance only when it is reached (a cube root
-        // saved per wheel in the common single-point case).
-        let k1 = k(other);
-        if !(k1 > 0.0) {
+        let stiffness = |w: &Wheel| w.hertz.map_or(0.0, |h| h.stiffness(e));
+        let (k0, k1) = (stiffness(rigid), stiffness(other));
+        if !(k0 > 0.0 && k1 > 0.0) {
             return out;
         }
+        // Each point's approach along its normal, its load and the load's
+        // derivative in d.
         let load = |w: &Wheel, kk: f64, d: f64| {
-            let pen = ((d - w.gap) * w.cos).max(0.0) / kk;
-            (pen * pen.sqrt(), 1.5 * pen.sqrt() * w.cos / kk)
+            let pen = ((d - w.gap) * w.cos).max(0.0);
+            let root = pen.sqrt();
+            (kk * pen * root, 1.5 * kk * root * w.cos)
         };
         // Newton on the convex, increasing Σ N_i cos δ_i − q from above.
         let mut d = d_single;
@@ -939,8 +953,13 @@ impl NonlinearModel {
                 break;
             }
         }
-        out[i0] = load(rigid, k0, d).0;
-        out[i1] = load(other, k1, d).0;
+        for (i, w) in [(i0, rigid), (i1, other)] {
+            let pen = ((d - w.gap) * w.cos).max(0.0);
+            match w.hertz.map(|h| h.at_approach(pen, e)) {
+                Some((c, n)) if n > 0.0 => (out.normal[i], out.contact[i]) = (n, Some(c)),
+                _ => (out.normal[i], out.contact[i]) = (0.0, None),
+            }
+        }
         out
     }
 
@@ -983,7 +1002,7 @@ impl NonlinearModel {
             // A lifted wheel (Q < 0, reported by `validity`) carries nothing.
             let q_load = loads[j];
             let pts = &wheels[j];
-            let normals = self.normal_loads(pts, q_load);
+            let PointLoads { normal: normals, contact: hertz_contacts } = self.normal_loads(pts, q_load);
             let mut out = WheelOutput { q: q_load, ..WheelOutput::default() };
             // Kinematic outputs (creepages, contact angle) follow the point
             // that carries more; Nadal's angle is the steepest loaded one.
@@ -1010,12 +1029,9 @@ impl NonlinearModel {
                 let xi_x = if w.independent { 0.0 } else { (v - omega * h * cos_psi - psit * (sp * wh.l * cos_psi + lead * sin_psi)) / v };
                 let xi_y = (d * yd - omega * h * sin_psi + psit * (lead * cos_psi - sp * wh.l * sin_psi)) / (v * wh.cos);
                 let spin = psit * wh.cos / v - sp * wh.sin * cos_psi / wh.r_spin;
-                let patch = match (&w.patch, &wh.hertz) {
+                let patch = match (&w.patch, &hertz_contacts[i]) {
                     (Some(p), _) => Some(*p),
-                    (None, Some(h)) if normal > 0.0 => {
-                        let hc = h.load(normal, self.e_star);
-                        self.kalker.patch(hc.a, hc.b, self.shear_modulus).ok()
-                    }
+                    (None, Some(hc)) if normal > 0.0 => self.kalker.patch(hc.a, hc.b, self.shear_modulus).ok(),
                     _ => None,
                 };
                 let cf = match patch {
