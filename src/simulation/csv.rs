@@ -22,21 +22,137 @@ impl RowWriter {
     /// The text is exactly that of joining `format!("{v:e}")` with commas.
     pub fn write(&mut self, out: &mut impl Write, values: &[f64]) -> std::io::Result<()> {
         self.buf.clear();
-        for (i, v) in values.iter().enumerate() {
+        let mut digits = zmij::Buffer::new();
+        for (i, &v) in values.iter().enumerate() {
             if i > 0 {
                 self.buf.push(b',');
             }
-            // Writing into a Vec cannot fail.
-            let _ = write!(self.buf, "{v:e}");
+            if v.abs() < FAST_BELOW {
+                push_exponential(&mut self.buf, digits.format_finite(v));
+            } else {
+                // Writing into a Vec cannot fail.
+                let _ = write!(self.buf, "{v:e}");
+            }
         }
         self.buf.push(b'\n');
         out.write_all(&self.buf)
     }
 }
 
+/// Numbers at least this large (and non-finite ones) are written by core's
+/// formatting: from about 1e9 up, where zmij writes fixed notation, it may
+/// choose another last digit of 17 than core (both read back exactly: 4981
+/// of 2·10⁷ random f64, all between 1e9 and 1e16, none below), so that the
+/// text stays core's exactly. A simulation's outputs in SI units are
+/// smaller.
+const FAST_BELOW: f64 = 1e8;
+
+/// Appends the number that `text` spells (the shortest round-trip digits
+/// in zmij's form: `-0.00325`, `544431068535091.6`, `3.4e+35`, `1.0`) in
+/// `{:e}` form (`-3.25e-3`, `5.444310685350916e14`, `3.4e35`, `1e0`): the
+/// same digits, so the same text as core's formatting, several times
+/// faster.
+fn push_exponential(buf: &mut Vec<u8>, text: &str) {
+    let bytes = text.as_bytes();
+    let (negative, body) = match bytes.first() {
+        Some(b'-') => (true, &bytes[1..]),
+        _ => (false, bytes),
+    };
+    let (mantissa, exponent) = match body.iter().position(|&b| b == b'e') {
+        Some(e) => (&body[..e], parse_exponent(&body[e + 1..])),
+        None => (body, 0),
+    };
+    let point = mantissa.iter().position(|&b| b == b'.').unwrap_or(mantissa.len());
+    // Every digit in order, the point dropped; the first significant one
+    // fixes the decimal exponent.
+    let all = mantissa.iter().copied().filter(|b| b.is_ascii_digit());
+    let mut significant = [0u8; 40];
+    let (mut len, mut leading) = (0usize, 0i32);
+    for d in all {
+        if len == 0 && d == b'0' {
+            leading += 1;
+        } else if len < significant.len() {
+            significant[len] = d;
+            len += 1;
+        }
+    }
+    while len > 1 && significant[len - 1] == b'0' {
+        len -= 1;
+    }
+    if negative {
+        buf.push(b'-');
+    }
+    if len == 0 {
+        buf.extend_from_slice(b"0e0");
+        return;
+    }
+    let exp = point as i32 - 1 - leading + exponent;
+    buf.push(significant[0]);
+    if len > 1 {
+        buf.push(b'.');
+        buf.extend_from_slice(&significant[1..len]);
+    }
+    buf.push(b'e');
+    let mut ints = [0u8; 8];
+    let mut k = ints.len();
+    let mut e = exp.unsigned_abs();
+    loop {
+        k -= 1;
+        ints[k] = b'0' + (e % 10) as u8;
+        e /= 10;
+        if e == 0 {
+            break;
+        }
+    }
+    if exp < 0 {
+        buf.push(b'-');
+    }
+    buf.extend_from_slice(&ints[k..]);
+}
+
+/// The decimal exponent after an `e` (`+35`, `-8`, `7`).
+fn parse_exponent(text: &[u8]) -> i32 {
+    let (sign, digits) = match text.first() {
+        Some(b'-') => (-1, &text[1..]),
+        Some(b'+') => (1, &text[1..]),
+        _ => (1, text),
+    };
+    sign * digits.iter().fold(0i32, |acc, &d| acc * 10 + i32::from(d - b'0'))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Against core's `{:e}` on four million f64 of random bits (every
+    /// exponent and sign, subnormals included) and on decimal-looking
+    /// numbers (trailing zeros, integers, powers of ten, halves), through
+    /// the row writer: the same text, and every number reads back exactly.
+    #[test]
+    fn same_text_as_core_for_random_numbers() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let mut values: Vec<f64> = (0..4_000_000).map(|_| f64::from_bits(next())).collect();
+        for k in -30..=30 {
+            let p = 10f64.powi(k);
+            values.extend([p, -p, 1.5 * p, 123.0 * p, 0.1 * p + 0.2 * p, (k as f64) * 1000.0, 2f64.powi(3 * k)]);
+        }
+        values.extend([0.0, -0.0, f64::MIN_POSITIVE, 5e-324, f64::MAX, f64::MIN, 1e16, 1e15, 9.99e13, 1658206780088562.3, f64::NAN]);
+        let mut w = RowWriter::default();
+        for chunk in values.chunks(1000) {
+            let mut out = Vec::new();
+            w.write(&mut out, chunk).unwrap();
+            let text = String::from_utf8(out).unwrap();
+            for (s, v) in text.trim_end().split(',').zip(chunk) {
+                assert_eq!(s, format!("{v:e}"), "{v:?} ({:#x})", v.to_bits());
+            }
+        }
+    }
 
     /// The row is the text of the per-value `format!` and `join` it
     /// replaces, for ordinary, tiny, huge, negative-zero and non-finite
