@@ -3,6 +3,7 @@
 //! between the rows).
 
 use railfmu::contact::hertz::HertzShape;
+use railfmu::contact::kalker::{CreepCoefficients, KalkerAtPoisson};
 use railfmu::contact::table::{ContactPoint, ContactTable, PointPair, TableRow};
 
 const STEP: f64 = 1e-4;
@@ -178,7 +179,7 @@ fn the_levers_are_evals_numbers_bit_for_bit() {
     }
 }
 
-/// `eval_lean` (the points as the nonlinear model's right-hand side reads
+/// `lean_points` (the points as the nonlinear model's right-hand side reads
 /// them): gap, radius, angle, lever and Hertz shape are `eval_points`'
 /// bit for bit; sin δ and cos δ, interpolated as fields of their own, are
 /// a unit vector, equal to sin and cos of the row's δ at the rows, within
@@ -190,10 +191,11 @@ fn the_lean_points_are_the_points_with_their_sine_and_cosine() {
     let jump = |y: f64| if y < 1.3e-3 { 0.02 } else { 1.05 };
     for (k, gap) in [&smooth as &dyn Fn(f64) -> f64, &jump].into_iter().enumerate() {
         let t = table(&zero, gap);
+        let lean_points = t.lean_points(&creep);
         let (mut worst, mut worst_delta): (f64, f64) = (0.0, 0.0);
         for i in -700..=700 {
             let y = i as f64 * 0.937e-5;
-            let (full, lean) = (t.eval_points(y), t.eval_lean(y));
+            let (full, lean) = (t.eval_points(y), lean_points.eval(y));
             for (f, l) in full.iter().flat_map(|p| [p.tread, p.flange]).zip(lean.iter().flat_map(|p| [p.tread, p.flange])) {
                 for (a, b, what) in [(l.gap, f.gap, "gap"), (l.r, f.r, "r"), (l.delta, f.delta, "delta"), (l.axle_y, f.axle_y, "axle_y")] {
                     assert_eq!(a.to_bits(), b.to_bits(), "{what} at {y}");
@@ -214,7 +216,7 @@ fn the_lean_points_are_the_points_with_their_sine_and_cosine() {
         }
         for j in 0..=2 * HALF {
             let y = (j as f64 - HALF as f64) * STEP;
-            for (l, f) in t.eval_lean(y).iter().zip(t.eval_points(y).iter()) {
+            for (l, f) in lean_points.eval(y).iter().zip(t.eval_points(y).iter()) {
                 assert!((l.flange.sin_delta - f.flange.delta.sin()).abs() <= 2e-16, "row {j}");
                 assert!((l.flange.cos_delta - f.flange.delta.cos()).abs() <= 2e-16, "row {j}");
             }
@@ -227,4 +229,55 @@ fn the_lean_points_are_the_points_with_their_sine_and_cosine() {
             assert!(worst_delta < 2e-5, "δ {worst_delta}");
         }
     }
+}
+
+/// Kalker's coefficients at ν = 0.25 of a shape, as the model looks them up.
+fn creep(h: &HertzShape) -> CreepCoefficients {
+    KalkerAtPoisson::new(0.25).unwrap().coefficients(h.m_x, h.m_y).unwrap()
+}
+
+/// The lean points carry Kalker's coefficients of their Hertz shape: at
+/// the rows the table's look-up (to the last digit) for the row's a/b, between rows
+/// within the interpolation's error of the look-up for the interpolated
+/// shape (a/b running from 0.3 to 1.5 over the table, across Kalker's
+/// a/b = 1 and eleven of its rows).
+#[test]
+fn the_lean_points_carry_kalkers_coefficients_of_their_shape() {
+    let ys: Vec<f64> = (0..=2 * HALF).map(|i| (i as f64 - HALF as f64) * STEP).collect();
+    let shaped = |y: f64| ContactPoint {
+        hertz: HertzShape { m_x: 0.9 + 120.0 * y, m_y: 1.0, curvature_sum: 2.0, approach_factor: 0.75 },
+        ..point(0.0)
+    };
+    let rows = ys.iter().map(|&y| row(y, &zero)).collect();
+    let points = ys.iter().map(|&y| [PointPair { tread: shaped(y), flange: shaped(y) }; 2]).collect();
+    let t = ContactTable::from_parts(ys[0], STEP, rows, Vec::new(), 0.46, points);
+    let lean = t.lean_points(&creep);
+    for &y in &ys {
+        let (l, f) = (lean.eval(y)[0].tread, t.eval_points(y)[0].tread);
+        // (y of a row lands on it to rounding: the last digit may move.)
+        let c = creep(&f.hertz);
+        for (a, b) in [(l.creep.c11, c.c11), (l.creep.c22, c.c22), (l.creep.c23, c.c23), (l.creep.c33, c.c33)] {
+            assert!(((a - b) / b).abs() < 1e-14, "row at {y}: {a} against {b}");
+        }
+    }
+    let mut diffs = Vec::new();
+    for i in -5000..=5000 {
+        let y = i as f64 * 0.999e-6;
+        let (l, f) = (lean.eval(y)[1].flange, t.eval_points(y)[1].flange);
+        let exact = creep(&f.hertz);
+        let d = [(l.creep.c11, exact.c11), (l.creep.c22, exact.c22), (l.creep.c23, exact.c23), (l.creep.c33, exact.c33)]
+            .iter()
+            .fold(0.0_f64, |m, (a, b)| m.max(((a - b) / b).abs()));
+        diffs.push(d);
+    }
+    diffs.sort_by(f64::total_cmp);
+    let (p90, worst) = (diffs[diffs.len() * 9 / 10], diffs[diffs.len() - 1]);
+    eprintln!("relative difference: 90 % below {p90:e}, worst {worst:e}");
+    // Kalker's table is linear in a/b between its rows 0.1 apart (8.3 of
+    // this table's rows; beyond a/b = 1 linear in 2 − b/a, so curved in y):
+    // the cubic through the looked-up rows rounds its corners off. Measured
+    // 0.21 % at worst and 0.011 % for 90 % of the points; a first-order
+    // table of a/b steps of 0.1 is not more precise than that itself.
+    assert!(worst > 0.0 && worst < 5e-3, "worst relative difference {worst}");
+    assert!(p90 < 2e-4, "90 % of the differences below {p90}");
 }

@@ -92,6 +92,7 @@ fn load_moves_onto_the_flange_through_two_point_contact() {
     let mut x = vec![0.0; m.n_states()];
     let mut out = [WheelsetOutput::default()];
     let t_pts = m.table().unwrap();
+    let lean = t_pts.lean_points(&|_| Default::default());
     let next = m.table().unwrap().jumps.iter().find(|j| j.side == Side::Left && j.y > yj + 1e-4).expect("the jump onto the flange flank").y;
     let (mut last_share, mut band) = (0.0, (f64::NAN, f64::NAN));
     let end = ((next - 1e-4 - yj) / 1e-6) as i32;
@@ -114,7 +115,7 @@ fn load_moves_onto_the_flange_through_two_point_contact() {
         // The vertical loads of the two points add up to Q: with the flange
         // side's share carried at its angle, the rest at the tread's.
         // (cos δ as the model reads it: interpolated with the table's points.)
-        let pts = t_pts.eval_lean(y)[0];
+        let pts = lean.eval(y)[0];
         let expected_normal = l.flange_load / pts.flange.cos_delta + (l.q - l.flange_load) / pts.tread.cos_delta;
         assert!((l.normal - expected_normal).abs() < 1e-9 * l.normal, "N {} vs {expected_normal} at y = {y}", l.normal);
         assert!((l.q - q).abs() < 1e-9 * q);

@@ -39,8 +39,8 @@
 use super::error::KalkerError;
 use super::spline::segment;
 
-/// Kalker's dimensionless creep coefficients.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+/// Kalker's dimensionless creep coefficients (all zero by default: no creep force).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct CreepCoefficients {
     /// Longitudinal C11.
     pub c11: f64,

@@ -19,11 +19,14 @@
 //! that each branch is continuous through a jump), each with its vertical
 //! gap to the rail (zero for the rigid contact, positive for the other).
 //! [`ContactTable::eval_points`] interpolates them; the nonlinear model
-//! shares the wheel load between the two by their Hertzian compliance.
+//! shares the wheel load between the two by their Hertzian compliance,
+//! reading them in the lean form of [`ContactTable::lean_points`] (the
+//! fields it needs, sin δ, cos δ and Kalker's coefficients per row).
 
 use super::error::{GeometryError, HertzError};
 use super::geometry::{SECONDARY_MAX_GAP, SECONDARY_SEPARATION, SecondaryContact, WheelContact, WheelsetContact, WheelsetGeometry};
 use super::hertz::HertzShape;
+use super::kalker::CreepCoefficients;
 use rayon::prelude::*;
 
 /// One row of the contact-function table (SI units: m, rad, 1/m).
@@ -213,9 +216,6 @@ pub struct ContactTable {
 struct Slopes {
     rows: Vec<TableRow>,
     points: Vec<[PointPair; 2]>,
-    /// The point pairs' lean form per row ([`ContactTable::eval_lean`]) and its slopes.
-    lean: Vec<[LeanPair; 2]>,
-    lean_slopes: Vec<[LeanPair; 2]>,
 }
 
 /// A contact-function state interpolated at one y (no allocation).
@@ -247,8 +247,8 @@ pub struct Levers {
 }
 
 /// What the nonlinear model's right-hand side reads of one candidate point
-/// ([`ContactTable::eval_lean`]): the point's gap, radius, contact angle
-/// with its sine and cosine, lever and Hertz shape. The sine and cosine
+/// ([`ContactTable::lean_points`]): the point's gap, radius, contact angle
+/// with its sine and cosine, lever, Hertz shape and Kalker's coefficients. The sine and cosine
 /// are interpolated as fields of their own (from the rows' sin δ and cos δ)
 /// and scaled back to a unit vector, so that the right-hand side needs no
 /// trigonometric function per point; between rows they differ from sin and
@@ -269,12 +269,15 @@ pub struct LeanPoint {
     pub axle_y: f64,
     /// As [`ContactPoint::hertz`].
     pub hertz: HertzShape,
+    /// Kalker's coefficients for the Hertz shape's a/b (which does not
+    /// depend on the load), interpolated from the rows' values.
+    pub creep: CreepCoefficients,
 }
 
 impl LeanPoint {
-    fn of(p: &ContactPoint) -> Self {
+    fn of(p: &ContactPoint, creep: &dyn Fn(&HertzShape) -> CreepCoefficients) -> Self {
         let (sin_delta, cos_delta) = p.delta.sin_cos();
-        Self { gap: p.gap, r: p.r, delta: p.delta, sin_delta, cos_delta, axle_y: p.axle_y, hertz: p.hertz }
+        Self { gap: p.gap, r: p.r, delta: p.delta, sin_delta, cos_delta, axle_y: p.axle_y, hertz: p.hertz, creep: creep(&p.hertz) }
     }
 }
 
@@ -288,8 +291,48 @@ pub struct LeanPair {
 }
 
 impl LeanPair {
-    fn of(p: &PointPair) -> Self {
-        Self { tread: LeanPoint::of(&p.tread), flange: LeanPoint::of(&p.flange) }
+    fn of(p: &PointPair, creep: &dyn Fn(&HertzShape) -> CreepCoefficients) -> Self {
+        Self { tread: LeanPoint::of(&p.tread, creep), flange: LeanPoint::of(&p.flange, creep) }
+    }
+}
+
+/// A table's candidate points as the nonlinear model's right-hand side
+/// reads them ([`ContactTable::lean_points`]), on the table's grid, with
+/// their own limited slopes.
+#[derive(Debug, Clone)]
+pub struct LeanPoints {
+    y0: f64,
+    step: f64,
+    rows: Vec<[LeanPair; 2]>,
+    slopes: Vec<[LeanPair; 2]>,
+}
+
+impl LeanPoints {
+    /// Both candidate points of the left and right wheel at `y` (m),
+    /// interpolated as [`ContactTable::eval_points`] interpolates them
+    /// (clamped outside the table): the fields they share are its numbers
+    /// bit for bit; sin δ, cos δ and the creep coefficients are
+    /// interpolated from the rows' values, sin δ and cos δ then scaled
+    /// back to a unit vector.
+    #[inline]
+    pub fn eval(&self, y: f64) -> [LeanPair; 2] {
+        let n = self.rows.len();
+        let x = (y - self.y0) / self.step;
+        let xc = if x.is_finite() { x.clamp(0.0, (n - 1) as f64) } else { 0.5 * (n - 1) as f64 };
+        let i = (xc.floor() as usize).min(n - 2);
+        let (a, b) = (&self.rows[i], &self.rows[i + 1]);
+        let (ma, mb) = (&self.slopes[i], &self.slopes[i + 1]);
+        let mut out: [LeanPair; 2] = Hermite::at(xc - i as f64).value(a, b, ma, mb);
+        for p in out.iter_mut().flat_map(|w| [&mut w.tread, &mut w.flange]) {
+            // Back onto the unit circle: across a jump of δ between two rows
+            // the interpolated pair is shorter than 1 (the normal's direction
+            // is what the forces need).
+            let norm = (p.sin_delta * p.sin_delta + p.cos_delta * p.cos_delta).sqrt();
+            if norm > 0.0 {
+                (p.sin_delta, p.cos_delta) = (p.sin_delta / norm, p.cos_delta / norm);
+            }
+        }
+        out
     }
 }
 
@@ -341,9 +384,7 @@ impl ContactTable {
     /// rows on either side, so a contact jump smeared over one grid step
     /// stays monotone and a gap never dips below its rows.
     pub fn refresh_slopes(&mut self) {
-        let lean: Vec<[LeanPair; 2]> = self.points.iter().map(|[l, r]| [LeanPair::of(l), LeanPair::of(r)]).collect();
-        let lean_slopes = limited_slopes(&lean);
-        self.slopes = Slopes { rows: limited_slopes(&self.rows), points: limited_slopes(&self.points), lean, lean_slopes };
+        self.slopes = Slopes { rows: limited_slopes(&self.rows), points: limited_slopes(&self.points) };
     }
 
     /// Half range ymax of the table, m.
@@ -431,33 +472,30 @@ impl ContactTable {
         Hermite::at(xc - i as f64).value(a, b, &ma, &mb)
     }
 
-    /// What the nonlinear model's right-hand side reads of both candidate
-    /// points of the left and right wheel at `y` ([`LeanPoint`]): the
-    /// fields of [`ContactTable::eval_points`] it needs, each interpolated
-    /// the same way (equal to them bit for bit), and sin δ, cos δ
-    /// interpolated from the rows' values (then normalised) in place of
-    /// computing them.
-    #[inline]
-    pub fn eval_lean(&self, y: f64) -> [LeanPair; 2] {
-        let n = self.points.len();
-        if n < 2 || self.slopes.lean.len() != n || self.slopes.lean_slopes.len() != n {
-            let [l, r] = self.eval_points(y);
-            return [LeanPair::of(&l), LeanPair::of(&r)];
+    /// The candidate points in the form the nonlinear model's right-hand
+    /// side reads ([`LeanPoint`]): per row, the fields it needs, sin δ and
+    /// cos δ, and `creep` of the Hertz shape (Kalker's coefficients at the
+    /// model's Poisson ratio: a/b does not depend on the load, so they are
+    /// looked up once per row instead of at every right-hand side). A table
+    /// without candidate points gives its rows' rigid contacts, as
+    /// [`ContactTable::eval_points`] does.
+    pub fn lean_points(&self, creep: &dyn Fn(&HertzShape) -> CreepCoefficients) -> LeanPoints {
+        let pairs: Vec<[PointPair; 2]> = if self.points.len() >= 2 {
+            self.points.clone()
+        } else {
+            let one = |r: &TableRow, side| {
+                let p = r.rigid_point(side);
+                PointPair { tread: p, flange: ContactPoint { gap: SECONDARY_MAX_GAP, ..p } }
+            };
+            self.rows.iter().map(|r| [one(r, Side::Left), one(r, Side::Right)]).collect()
+        };
+        let mut rows: Vec<[LeanPair; 2]> = pairs.iter().map(|[l, r]| [LeanPair::of(l, creep), LeanPair::of(r, creep)]).collect();
+        // A table holds two rows at least (as `eval` needs); one row stands for a constant.
+        if rows.len() == 1 {
+            rows.push(rows[0]);
         }
-        let Cell { xc, i, .. } = self.cell(y, n);
-        let (a, b) = (&self.slopes.lean[i], &self.slopes.lean[i + 1]);
-        let (ma, mb) = (&self.slopes.lean_slopes[i], &self.slopes.lean_slopes[i + 1]);
-        let mut out: [LeanPair; 2] = Hermite::at(xc - i as f64).value(a, b, ma, mb);
-        for p in out.iter_mut().flat_map(|w| [&mut w.tread, &mut w.flange]) {
-            // Back onto the unit circle: across a jump of δ between two rows
-            // the interpolated pair is shorter than 1 (the normal's direction
-            // is what the forces need).
-            let norm = (p.sin_delta * p.sin_delta + p.cos_delta * p.cos_delta).sqrt();
-            if norm > 0.0 {
-                (p.sin_delta, p.cos_delta) = (p.sin_delta / norm, p.cos_delta / norm);
-            }
-        }
-        out
+        let slopes = limited_slopes(&rows);
+        LeanPoints { y0: self.y0, step: self.step, rows, slopes }
     }
 
     /// Where `y` lies among the contact-function rows: the interval's first
@@ -749,7 +787,8 @@ macro_rules! record {
 record!(HertzShape { m_x, m_y, curvature_sum, approach_factor } {});
 record!(ContactPoint { gap, r, delta, axle_y, wheel_y, delta_wheel, curvature_wheel, curvature_rail } { hertz });
 record!(PointPair {} { tread, flange });
-record!(LeanPoint { gap, r, delta, sin_delta, cos_delta, axle_y } { hertz });
+record!(CreepCoefficients { c11, c22, c23, c33 } {});
+record!(LeanPoint { gap, r, delta, sin_delta, cos_delta, axle_y } { hertz, creep });
 record!(LeanPair {} { tread, flange });
 record!(TableRow {
     y, r_left, r_right, delta_left, delta_right, delta_wheel_left, delta_wheel_right, roll, z,

@@ -12,7 +12,7 @@ use crate::contact::hertz;
 use crate::contact::kalker::{self, ContactPatch, CreepCoefficients};
 use crate::contact::profile::ProfileKind;
 use crate::contact::read::read_profile;
-use crate::contact::table::{ContactTable, LeanPair, LeanPoint};
+use crate::contact::table::{ContactTable, LeanPair, LeanPoint, LeanPoints};
 use crate::dynamics::linear::{GRAVITY, LinearModel, Side};
 use crate::vehicle::{Assembly, ContactSpec, NonlinearElement};
 
@@ -257,8 +257,9 @@ pub struct WheelsetOutput {
 #[derive(Debug, Clone)]
 enum Geometry {
     /// Profiles: the contact table of each wheelset (in assembly order;
-    /// wheelsets of equal radius share one).
-    Table(Vec<Arc<ContactTable>>),
+    /// wheelsets of equal radius share one) and its candidate points in the
+    /// right-hand side's form, with Kalker's coefficients at the model's ν.
+    Table(Vec<Arc<ContactTable>>, Vec<Arc<LeanPoints>>),
     /// Linearised (coned) geometry from each wheelset's r0, λ, δ0, ε, and a flange spring.
     Linearised(FlangeSpring),
 }
@@ -379,6 +380,8 @@ struct Wheel {
     r_spin: f64,
     l: f64,
     hertz: Option<hertz::HertzShape>,
+    /// Kalker's coefficients of the Hertz shape (profiles only).
+    creep: CreepCoefficients,
     flange: bool,
     /// Vertical gap to the rail, m (0 at the rigid contact).
     gap: f64,
@@ -459,12 +462,13 @@ impl NonlinearModel {
                 ),
             ));
         }
+        let kalker = kalker::KalkerAtPoisson::new(nu).map_err(|e| field("contact.poisson", e.to_string()))?;
         let geometry = match (&contact.wheel, &contact.rail) {
             _ if contact.table.is_some() && (contact.wheel.is_some() || contact.rail.is_some()) => {
                 return Err(field("contact.table", "give either a contact table or wheel and rail profiles, not both"));
             }
-            (None, None) if contact.table.is_some() => Geometry::Table(file_tables(asm, contact, base_dir)?),
-            (Some(w), Some(r)) => Geometry::Table(profile_tables(asm, contact, &base_dir.join(w), &base_dir.join(r))?),
+            (None, None) if contact.table.is_some() => with_lean_points(file_tables(asm, contact, base_dir)?, &kalker),
+            (Some(w), Some(r)) => with_lean_points(profile_tables(asm, contact, &base_dir.join(w), &base_dir.join(r))?, &kalker),
             (None, None) => {
                 if !(contact.flange_clearance > 0.0 && contact.flange_stiffness >= 0.0) {
                     return Err(field("contact.flange_clearance", "needs flange_clearance > 0 and flange_stiffness >= 0"));
@@ -474,7 +478,7 @@ impl NonlinearModel {
             _ => return Err(field("contact.wheel", "give both wheel and rail profiles, or neither (linearised geometry)")),
         };
         let r_table = |k: usize| match &geometry {
-            Geometry::Table(t) => {
+            Geometry::Table(t, _) => {
                 let s = t[k].eval(0.0);
                 Some(0.5 * (s.row.r_left + s.row.r_right))
             }
@@ -491,7 +495,7 @@ impl NonlinearModel {
             }
             let patch = match geometry {
                 Geometry::Linearised(_) => Some(linearised_patch(w.f11, w.f22, w.f23, w.f33, g, nu).map_err(|r| field(f("f11"), r))?),
-                Geometry::Table(_) => None,
+                Geometry::Table(..) => None,
             };
             ws.push(Ws {
                 iy: w.iy,
@@ -552,7 +556,7 @@ impl NonlinearModel {
             shear_modulus: g,
             e_star: hertz::contact_modulus_from_shear(g, nu),
             load_height: contact.load_height,
-            kalker: kalker::KalkerAtPoisson::new(nu).map_err(|e| field("contact.poisson", e.to_string()))?,
+            kalker,
             flange_angle: contact.flange_angle,
         })
     }
@@ -609,7 +613,7 @@ impl NonlinearModel {
     pub fn nadal_flange_angle(&self) -> Option<f64> {
         match self.geometry {
             Geometry::Linearised(_) => Some(self.flange_angle),
-            Geometry::Table(_) => None,
+            Geometry::Table(..) => None,
         }
     }
 
@@ -621,7 +625,7 @@ impl NonlinearModel {
     pub fn flangeway_clearance(&self, k: usize) -> f64 {
         match &self.geometry {
             Geometry::Linearised(spring) => spring.clearance,
-            Geometry::Table(t) => {
+            Geometry::Table(t, _) => {
                 let t = &t[k.min(t.len() - 1)];
                 t.rows.iter().find(|r| r.y > 0.0 && r.delta_left > FLANGE_ANGLE).map_or(t.ymax(), |r| r.y)
             }
@@ -636,7 +640,7 @@ impl NonlinearModel {
     /// Wheelset k's contact table, when built from profiles.
     pub fn table_of(&self, k: usize) -> Option<&Arc<ContactTable>> {
         match &self.geometry {
-            Geometry::Table(t) => t.get(k),
+            Geometry::Table(t, _) => t.get(k),
             Geometry::Linearised(_) => None,
         }
     }
@@ -850,16 +854,16 @@ impl NonlinearModel {
                         r_spin: w.r0,
                         l: w.l,
                         hertz: None,
+                        creep: CreepCoefficients::default(),
                         flange: sigma * y_rel > spring.clearance,
                         gap: 0.0,
                     };
                 }
                 WheelsetContact { wheels: out, roll_slope: w.roll_per_y, in_range: true, levers: [w.l, w.l] }
             }
-            Geometry::Table(tables) => {
-                let t = &tables[k];
-                let s = t.eval_levers(y_rel);
-                let pts = t.eval_lean(y_rel);
+            Geometry::Table(tables, lean) => {
+                let s = tables[k].eval_levers(y_rel);
+                let pts = lean[k].eval(y_rel);
                 let mk = |p: &LeanPoint| Wheel {
                     r: p.r,
                     delta: p.delta,
@@ -868,6 +872,7 @@ impl NonlinearModel {
                     r_spin: p.r,
                     l: p.axle_y.abs(),
                     hertz: Some(p.hertz),
+                    creep: p.creep,
                     flange: p.delta > FLANGE_ANGLE,
                     gap: p.gap,
                 };
@@ -1031,7 +1036,16 @@ impl NonlinearModel {
                 let spin = psit * wh.cos / v - sp * wh.sin * cos_psi / wh.r_spin;
                 let patch = match (&w.patch, &hertz_contacts[i]) {
                     (Some(p), _) => Some(*p),
-                    (None, Some(hc)) if normal > 0.0 => self.kalker.patch(hc.a, hc.b, self.shear_modulus).ok(),
+                    // Kalker's coefficients come with the point (per table row).
+                    (None, Some(hc)) if normal > 0.0 && hc.a > 0.0 && hc.b > 0.0 && hc.a.is_finite() && hc.b.is_finite() => {
+                        Some(ContactPatch {
+                            a: hc.a,
+                            b: hc.b,
+                            shear_modulus: self.shear_modulus,
+                            poisson: self.kalker.poisson(),
+                            coefficients: wh.creep,
+                        })
+                    }
                     _ => None,
                 };
                 let cf = match patch {
@@ -1097,6 +1111,28 @@ impl NonlinearModel {
         c.out.omega = omega;
         c
     }
+}
+
+/// The geometry of `tables` with each table's candidate points in the
+/// right-hand side's form (one per distinct table), Kalker's coefficients
+/// looked up per row from the Hertz shape's semi-axis ratio (zero for a
+/// shape without one: such a point gets no patch, as before).
+fn with_lean_points(tables: Vec<Arc<ContactTable>>, kalker: &kalker::KalkerAtPoisson) -> Geometry {
+    let creep = |h: &hertz::HertzShape| kalker.coefficients(h.m_x, h.m_y).unwrap_or_default();
+    let mut built: Vec<(&Arc<ContactTable>, Arc<LeanPoints>)> = Vec::new();
+    let mut lean = Vec::with_capacity(tables.len());
+    for t in &tables {
+        let points = match built.iter().find(|(u, _)| Arc::ptr_eq(u, t)) {
+            Some((_, p)) => p.clone(),
+            None => {
+                let p = Arc::new(t.lean_points(&creep));
+                built.push((t, p.clone()));
+                p
+            }
+        };
+        lean.push(points);
+    }
+    Geometry::Table(tables, lean)
 }
 
 /// The contact tables of the wheelsets of `asm` on the profiles `wheel_path`
