@@ -164,11 +164,6 @@ impl KalkerAtPoisson {
         let at = |k: usize| r0.1[k] + (r1.1[k] - r0.1[k]) * w;
         Ok(CreepCoefficients { c11: at(0), c22: at(1), c23: at(2), c33: at(3) })
     }
-
-    /// A patch with these coefficients, as [`ContactPatch::new`] gives it.
-    pub fn patch(&self, a: f64, b: f64, shear_modulus: f64) -> Result<ContactPatch, KalkerError> {
-        Ok(ContactPatch { a, b, shear_modulus, poisson: self.poisson, coefficients: self.coefficients(a, b)? })
-    }
 }
 
 /// The segment of the table rows `t` holding `x` (clamped to the table),

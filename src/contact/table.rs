@@ -316,10 +316,7 @@ impl LeanPoints {
     /// back to a unit vector.
     #[inline]
     pub fn eval(&self, y: f64) -> [LeanPair; 2] {
-        let n = self.rows.len();
-        let x = (y - self.y0) / self.step;
-        let xc = if x.is_finite() { x.clamp(0.0, (n - 1) as f64) } else { 0.5 * (n - 1) as f64 };
-        let i = (xc.floor() as usize).min(n - 2);
+        let Cell { xc, i, .. } = Cell::on_grid(y, self.y0, self.step, self.rows.len());
         let (a, b) = (&self.rows[i], &self.rows[i + 1]);
         let (ma, mb) = (&self.slopes[i], &self.slopes[i + 1]);
         let mut out: [LeanPair; 2] = Hermite::at(xc - i as f64).value(a, b, ma, mb);
@@ -520,9 +517,7 @@ impl ContactTable {
     /// functions' or the candidate points').
     #[inline]
     fn cell(&self, y: f64, n: usize) -> Cell {
-        let x = (y - self.y0) / self.step;
-        let xc = if x.is_finite() { x.clamp(0.0, (n - 1) as f64) } else { 0.5 * (n - 1) as f64 };
-        Cell { x, xc, i: (xc.floor() as usize).min(n - 2) }
+        Cell::on_grid(y, self.y0, self.step, n)
     }
 
     /// The table's ordinates of `r_left − r_right` (m), for quick scans.
@@ -540,6 +535,16 @@ struct Cell {
     xc: f64,
     /// The first row of the interval holding `xc` (at most n − 2).
     i: usize,
+}
+
+impl Cell {
+    /// Where `y` lies on a grid of `n` ≥ 2 rows from `y0` by `step`.
+    #[inline(always)]
+    fn on_grid(y: f64, y0: f64, step: f64, n: usize) -> Self {
+        let x = (y - y0) / step;
+        let xc = if x.is_finite() { x.clamp(0.0, (n - 1) as f64) } else { 0.5 * (n - 1) as f64 };
+        Cell { x, xc, i: (xc.floor() as usize).min(n - 2) }
+    }
 }
 
 fn side_of(c: &WheelsetContact, side: Side) -> &WheelContact {

@@ -364,8 +364,8 @@ pub struct NonlinearModel {
     actuator_rows: Vec<Vec<f64>>,
     /// `contact.load_height`, m: wheel loads from roll equilibrium when given.
     load_height: Option<f64>,
-    /// Kalker's coefficients at the model's Poisson's ratio.
-    kalker: kalker::KalkerAtPoisson,
+    /// Poisson's ratio (Kalker's coefficients at it come with the table's points).
+    poisson: f64,
     /// Flange angle of the linearised geometry's flange spring in Nadal's check.
     flange_angle: f64,
 }
@@ -556,7 +556,7 @@ impl NonlinearModel {
             shear_modulus: g,
             e_star: hertz::contact_modulus_from_shear(g, nu),
             load_height: contact.load_height,
-            kalker,
+            poisson: nu,
             flange_angle: contact.flange_angle,
         })
     }
@@ -1042,7 +1042,7 @@ impl NonlinearModel {
                             a: hc.a,
                             b: hc.b,
                             shear_modulus: self.shear_modulus,
-                            poisson: self.kalker.poisson(),
+                            poisson: self.poisson,
                             coefficients: wh.creep,
                         })
                     }
