@@ -608,3 +608,69 @@ fn weight_transfer_balances_with_profile_levers() {
     );
     assert!((moment / expected - 1.0).abs() < 1e-5, "{moment} vs {expected}");
 }
+
+/// `evaluate` (what the simulation calls at the end of a step: one contact
+/// evaluation for the checks, the outputs and the derivative) against the
+/// three separate calls it replaces, on a vehicle built here (the two-axle
+/// car with a load height, its axles on S1002/UIC60 and on coned wheels) at
+/// states across the two-point band, in flange contact, beyond the table, at
+/// too large a yaw and with a lifted wheel: the same verdict as `validity`
+/// (the same variant and fields), and when valid `rhs`'s derivative and
+/// `outputs`' quantities bit for bit.
+#[test]
+fn evaluate_is_validity_rhs_and_outputs_from_one_contact_evaluation() {
+    let dir = &data_common::profiles_dir();
+    let desc = vehicle::load("wickens-two-axle").unwrap();
+    let asm = Assembly::new(&desc).unwrap();
+    let profiles =
+        ContactSpec { load_height: Some(1.8), ..spec("shen-hedrick-elkins", Some(("MBench_S1002_v3.prw", "MBench_UIC60_v3.prr"))) };
+    let coned = ContactSpec { load_height: Some(1.8), flange_clearance: 0.05, ..spec("linear", None) };
+    let mut verdicts = (0, 0);
+    for sp in [profiles, coned] {
+        let m = NonlinearModel::new(&asm, &sp, dir).unwrap();
+        let (n, ns, nw) = (m.n_coords(), m.n_states(), asm.wheelsets.len());
+        let (iy0, iy1) = (asm.wheelsets[0].iy, asm.wheelsets[1].iy);
+        // (lateral offset of the leading axle, its yaw, curvature).
+        let cases = [
+            (0.0, 0.0, 0.0),
+            (0.2e-3, 1e-3, 0.0),
+            (-0.35e-3, -2e-3, 1.0 / 1500.0),
+            (4e-3, 0.5e-3, 1.0 / 600.0),
+            (6.5e-3, 0.0, 0.0),
+            (0.02, 0.0, 0.0),
+            (1e-3, 0.5, 0.0),
+            (0.0, 0.0, 6.0 / 900.0),
+        ];
+        for (y, psi, kappa) in cases {
+            let mut x: Vec<f64> = (0..ns).map(|i| 1e-5 * ((i * 7 % 11) as f64 - 5.0)).collect();
+            (x[iy0], x[iy0 + 1], x[iy1]) = (y, psi, 0.5 * y);
+            x[n + iy0] = 0.01;
+            let ws = vec![WheelsetInput { kappa, y0: 1e-4, ..WheelsetInput::default() }; nw];
+            let inp = Inputs { speed: 30.0, mu: 0.3, wheelsets: &ws, actuators: &[] };
+            let (mut dx, mut dx1) = (vec![0.0; ns], vec![7.0; ns]);
+            let (mut out, mut out1) = (vec![WheelsetOutput::default(); nw], vec![WheelsetOutput::default(); nw]);
+            let verdict = m.evaluate(&x, &inp, &mut dx1, &mut out1);
+            assert_eq!(verdict, m.validity(&x, &inp), "y = {y}, ψ = {psi}, κ = {kappa}");
+            if verdict.is_ok() {
+                verdicts.0 += 1;
+                m.rhs(&x, &inp, &mut dx);
+                m.outputs(&x, &inp, &mut out);
+                let bits = |v: &[f64]| v.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&dx1), bits(&dx), "derivative at y = {y}, ψ = {psi}");
+                assert_eq!(out1, out, "outputs at y = {y}, ψ = {psi}");
+            } else {
+                verdicts.1 += 1;
+            }
+        }
+        // A state of the wrong length is refused as by `validity`.
+        let ws = vec![WheelsetInput::default(); nw];
+        let inp = Inputs { speed: 30.0, mu: 0.3, wheelsets: &ws, actuators: &[] };
+        let short = vec![0.0; ns - 1];
+        let mut dx = vec![0.0; ns];
+        let mut out = vec![WheelsetOutput::default(); nw];
+        assert_eq!(m.evaluate(&short, &inp, &mut dx, &mut out), m.validity(&short, &inp));
+        assert!(m.validity(&short, &inp).is_err());
+    }
+    // Both verdicts were seen (valid states and each kind of invalid one).
+    assert!(verdicts.0 >= 8 && verdicts.1 >= 4, "{verdicts:?}");
+}

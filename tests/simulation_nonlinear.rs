@@ -151,3 +151,49 @@ fn wear_number_is_the_creep_power_per_metre() {
     eprintln!("creep dissipation in the 400 m curve at 30 m/s: {total:.3} N (J per metre)");
     assert!(total > 0.0, "a curve costs creep energy: {total}");
 }
+
+/// After a step the simulation takes the outputs and accelerations from the
+/// evaluation that checked the step's end; they must be what a fresh
+/// computation at the same state and inputs gives (the state set back
+/// through `set_state`, which makes every output be computed again). The
+/// three-axle vehicle on S1002/UIC60 with Shen–Hedrick–Elkins creep and a
+/// load height, a changing alignment input at every step and a curvature
+/// input stepped on after 0.1 s, 300 steps of 1 ms from a 2 mm offset: every
+/// output and acceleration bit for bit.
+#[test]
+fn outputs_after_a_step_are_those_computed_afresh() {
+    use railfmu::simulation::Causality;
+    let mut desc = nonlinear("shen-hedrick-elkins");
+    let data = concat!(env!("CARGO_MANIFEST_DIR"), "/data/profiles");
+    let c = desc.contact.as_mut().unwrap();
+    c.wheel = Some(format!("{data}/MBench_S1002_v3.prw"));
+    c.rail = Some(format!("{data}/MBench_UIC60_v3.prr"));
+    c.inclination = Some(1.0 / 40.0);
+    c.load_height = Some(1.6);
+    let mut sim = Simulation::new(desc).unwrap();
+    let vr = |sim: &Simulation, n: &str| sim.vr(n).unwrap_or_else(|| panic!("no {n}"));
+    let (vv, ys, y0, kappa) = (vr(&sim, "V"), vr(&sim, "wheelset[1].y_start"), vr(&sim, "track.y0"), vr(&sim, "track.curvature"));
+    sim.set_real(vv, 40.0).unwrap();
+    sim.set_real(ys, 2e-3).unwrap();
+    sim.setup_experiment(Some(1e-6), 0.0).unwrap();
+    sim.initialize().unwrap();
+    let outs: Vec<u32> = sim.variables().iter().filter(|v| v.causality == Causality::Output).map(|v| v.vr).collect();
+    assert!(outs.len() > 50, "{} outputs", outs.len());
+    let h = 1e-3;
+    for k in 0..300 {
+        let t = k as f64 * h;
+        sim.set_real(y0, 1e-3 * (37.0 * t).sin()).unwrap();
+        sim.set_real(kappa, if k > 100 { 1.0 / 1200.0 } else { 0.0 }).unwrap();
+        assert_eq!(sim.do_step(t, h).unwrap(), StepOutcome::Completed, "step {k}");
+        if k % 7 != 0 {
+            continue;
+        }
+        let taken: Vec<u64> = outs.iter().map(|&v| sim.value(v).unwrap().to_bits()).collect();
+        let state = sim.state().clone();
+        sim.set_state(&state).unwrap();
+        let fresh: Vec<u64> = outs.iter().map(|&v| sim.value(v).unwrap().to_bits()).collect();
+        for ((a, b), &v) in taken.iter().zip(&fresh).zip(&outs) {
+            assert_eq!(a, b, "{} at step {k}: {} vs {}", sim.variables()[v as usize].name, f64::from_bits(*a), f64::from_bits(*b));
+        }
+    }
+}

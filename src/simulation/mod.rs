@@ -54,6 +54,15 @@ pub const DIVERGENCE_LIMIT: f64 = 0.1;
 /// subnormal range (< 2.2e-308) where floating-point arithmetic slows down.
 const TINY_STATE: f64 = 1e-250;
 
+/// Sets the components of `x` below [`TINY_STATE`] to zero.
+fn flush_tiny(x: &mut [f64]) {
+    for v in x {
+        if v.abs() < TINY_STATE {
+            *v = 0.0;
+        }
+    }
+}
+
 /// Why a call was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SimError {
@@ -231,6 +240,10 @@ pub struct Simulation {
     outputs_dirty: bool,
     /// The accelerations are computed only when one is read.
     accel_dirty: bool,
+    /// The nonlinear model's outputs (`nl_out`) and state derivative
+    /// (`work.dx`, `work.wi`) were computed at the end of the step just
+    /// taken, for `compute_outputs` to take instead of computing them again.
+    evaluated: bool,
     /// Least-damped eigenvalue at `stability_speed` (re 1/s, frequency Hz),
     /// computed only when a stability output is read.
     least_damped: (f64, f64),
@@ -357,6 +370,7 @@ impl Simulation {
             work: Work::default(),
             outputs_dirty: true,
             accel_dirty: true,
+            evaluated: false,
             least_damped: (f64::NAN, f64::NAN),
             stability_speed: f64::NAN,
             nonlinear: None,
@@ -648,6 +662,7 @@ impl Simulation {
     /// completes with a NaN to read.
     fn complete_step(&mut self, t: f64, h: f64, v: f64) -> StepOutcome {
         if let Some(i) = self.work.x.iter().position(|x| !x.is_finite()) {
+            self.evaluated = false;
             return StepOutcome::Terminated(Termination::NonFiniteState {
                 variable: self.state_name(i),
                 value: self.work.x[i],
@@ -692,11 +707,7 @@ impl Simulation {
     /// times slower (measured on the three-axle vehicle at 300 s).
     fn finish_step(&mut self, t: f64, h: f64, v: f64) {
         std::mem::swap(&mut self.state.x, &mut self.work.x);
-        for x in &mut self.state.x {
-            if x.abs() < TINY_STATE {
-                *x = 0.0;
-            }
-        }
+        flush_tiny(&mut self.state.x);
         self.state.step_size =
             if self.nonlinear.is_some() && self.desc.solver.implicit_at(v) { self.stiff.step_size() } else { self.solver.step_size() };
         self.state.time = t + h;
@@ -745,20 +756,17 @@ impl Simulation {
             Err(IntegrationError::NonFinite(time)) => return Ok(StepOutcome::Terminated(Termination::NonFinite { time, speed: v })),
             Err(e) => return Ok(StepOutcome::Terminated(Termination::Integration(e))),
         }
-        for (k, ((w, b), off)) in wi.iter_mut().zip(base.iter()).zip(offsets.iter()).enumerate() {
-            let s = s0 + v * h - off;
-            *w = *b;
-            w.y0 = alignment_near(history, s, &mut cursor[k]);
-            if let Some(tr) = track {
-                let p = tr.at(s);
-                w.y0 += p.y0;
-                w.kappa += p.curvature;
-                w.cant += p.cant;
-            }
-        }
-        if let Err(reason) = nl.validity(x, &Inputs { speed: v, mu, wheelsets: wi, actuators: act }) {
+        // The end of the step as the outputs will see it (the distance as
+        // `finish_step` moves it, the inputs as `compute_outputs` takes
+        // them): one evaluation checks the state, gives the outputs and the
+        // derivative the accelerations are read from.
+        flush_tiny(&mut self.work.x);
+        self.wheelset_inputs_at(s0 + v * h);
+        let (work, out) = (&mut self.work, &mut self.nl_out);
+        if let Err(reason) = nl.evaluate(&work.x, &Inputs { speed: v, mu, wheelsets: &work.wi, actuators: &work.act }, &mut work.dx, out) {
             return Ok(StepOutcome::Terminated(Termination::Invalid { time: t + h, reason }));
         }
+        self.evaluated = true;
         Ok(self.complete_step(t, h, v))
     }
 
@@ -957,7 +965,12 @@ impl Simulation {
     /// input under the leader, the remembered one under the others), into
     /// `work.y0`.
     fn current_alignments(&mut self) {
-        let s = self.state.distance;
+        self.alignments_at(self.state.distance);
+    }
+
+    /// [`Simulation::current_alignments`] as they will be when the leader
+    /// has reached distance `s` with the current inputs.
+    fn alignments_at(&mut self, s: f64) {
         let y0_now = self.state.values[self.idx.y0];
         for (k, off) in self.offsets.iter().enumerate() {
             let q = s - off;
@@ -967,15 +980,24 @@ impl Simulation {
     }
 
     /// The nonlinear model's per-wheelset inputs at the current position,
-    /// into `work.wi` (needs `current_alignments` first).
+    /// into `work.wi`, and the alignments into `work.y0` (as
+    /// `current_alignments`).
     fn current_wheelset_inputs(&mut self) {
+        self.wheelset_inputs_at(self.state.distance);
+    }
+
+    /// [`Simulation::current_wheelset_inputs`] with the leader at distance
+    /// `s`: the track is read once per wheelset.
+    fn wheelset_inputs_at(&mut self, s: f64) {
         self.fill_wheelset_inputs();
-        let s = self.state.distance;
+        let y0_now = self.state.values[self.idx.y0];
         for (k, (w, off)) in self.work.wi.iter_mut().zip(&self.offsets).enumerate() {
+            let q = s - off;
+            let p = self.track.as_ref().map(|tr| tr.at(q));
+            self.work.y0[k] = alignment_with_now(&self.state.history, (s, y0_now), q, &mut self.work.cursor[k]) + p.map_or(0.0, |p| p.y0);
             *w = self.work.base[k];
             w.y0 = self.work.y0[k];
-            if let Some(tr) = &self.track {
-                let p = tr.at(s - off);
+            if let Some(p) = p {
                 w.kappa += p.curvature;
                 w.cant += p.cant;
             }
@@ -987,8 +1009,6 @@ impl Simulation {
     /// use, plus the curve terms at the track under the coordinate).
     fn compute_accelerations(&mut self) {
         let v = self.speed();
-        let n = self.model.n;
-        self.current_alignments();
         let mut curve = (0.0, 0.0);
         if let Some(nl) = self.nonlinear.clone() {
             self.current_wheelset_inputs();
@@ -1003,8 +1023,18 @@ impl Simulation {
             let values = &self.state.values;
             let idx = &self.idx;
             self.lin.forcing(kappa, cant, |k| idx.steer[k].map_or(0.0, |i| values[i]), |j| values[idx.actuators[j]], &mut self.work.f);
+            self.current_alignments();
             self.lin.rhs(&self.work.f, &self.work.y0, &self.state.x, &mut self.work.dx);
         }
+        self.write_accelerations(curve);
+    }
+
+    /// The acceleration outputs from the state derivative in `work.dx` and
+    /// the inputs in `work.wi` (nonlinear model) or the linear model's
+    /// curve terms `curve` (κ, φ0).
+    fn write_accelerations(&mut self, curve: (f64, f64)) {
+        let v = self.speed();
+        let n = self.model.n;
         let nw = self.work.wi.len().max(1) as f64;
         let mean = |f: fn(&WheelsetInput) -> f64, wi: &[WheelsetInput]| wi.iter().map(f).sum::<f64>() / nw;
         for (var, val) in self.vars.iter().zip(self.state.values.iter_mut()) {
@@ -1027,11 +1057,18 @@ impl Simulation {
         let n = self.model.n;
         let v = self.speed();
         let dir = self.model.direction;
-        self.current_alignments();
-        if let Some(nl) = self.nonlinear.clone() {
-            self.current_wheelset_inputs();
-            let mu = self.input_at(self.idx.mu);
-            nl.outputs(&self.state.x, &Inputs { speed: v, mu, wheelsets: &self.work.wi, actuators: &self.work.act }, &mut self.nl_out);
+        // Right after a nonlinear step its end was evaluated with these very
+        // inputs (`step_nonlinear`): the wheelsets' outputs and the state
+        // derivative are there already.
+        let evaluated = std::mem::take(&mut self.evaluated);
+        match self.nonlinear.clone() {
+            Some(_) if evaluated => {}
+            Some(nl) => {
+                self.current_wheelset_inputs();
+                let mu = self.input_at(self.idx.mu);
+                nl.outputs(&self.state.x, &Inputs { speed: v, mu, wheelsets: &self.work.wi, actuators: &self.work.act }, &mut self.nl_out);
+            }
+            None => self.current_alignments(),
         }
         let (kappa, _) = self.linear_track(self.state.distance);
         let nonlinear = self.nonlinear.is_some();
@@ -1093,6 +1130,10 @@ impl Simulation {
         }
         self.outputs_dirty = false;
         self.accel_dirty = true;
+        if evaluated && self.nonlinear.is_some() {
+            self.write_accelerations((0.0, 0.0));
+            self.accel_dirty = false;
+        }
     }
 }
 

@@ -649,19 +649,52 @@ impl NonlinearModel {
     /// `dx` or wheelset input slice leaves the missing parts at zero instead
     /// of panicking.
     pub fn rhs(&self, x: &[f64], input: &Inputs, dx: &mut [f64]) {
+        let _ = self.rhs_with(x, input, dx, |_, _, _| Ok(()));
+    }
+
+    /// What a simulation needs at the end of a step, from one contact
+    /// evaluation per wheelset: Err as [`NonlinearModel::validity`] gives it
+    /// (the same checks in the same order), else the right-hand side in `dx`
+    /// (as [`NonlinearModel::rhs`]) and each wheelset's quantities in `out`
+    /// (as [`NonlinearModel::outputs`]). After an Err, `dx` and `out` hold
+    /// nothing to use.
+    pub fn evaluate(&self, x: &[f64], input: &Inputs, dx: &mut [f64], out: &mut [WheelsetOutput]) -> Result<(), Validity> {
+        self.check_state_and_inputs(x, input)?;
+        if dx.len() < self.n_states() {
+            // Nothing to write the derivative into: the checks alone.
+            return self.validity(x, input);
+        }
+        self.rhs_with(x, input, dx, |k, c, f| {
+            self.check_wheelset(k, x, input, c, f)?;
+            if let Some(o) = out.get_mut(k) {
+                *o = c.out;
+            }
+            Ok(())
+        })
+    }
+
+    /// The right-hand side with `each(k, contact, suspension forces)` called
+    /// on every wheelset's contact as it is computed; its first Err stops the
+    /// evaluation and is returned.
+    fn rhs_with<E>(&self, x: &[f64], input: &Inputs, dx: &mut [f64], mut each: E) -> Result<(), Validity>
+    where
+        E: FnMut(usize, &Contact, &[f64; MAX_COORDS]) -> Result<(), Validity>,
+    {
         dx.iter_mut().for_each(|v| *v = 0.0);
         let ns = self.n_states();
         if x.len() < ns || dx.len() < ns {
-            return;
+            return Ok(());
         }
         let n = self.n;
         let nb = self.branches.len();
         let mut f = [0.0f64; MAX_COORDS];
         self.suspension_forces(x, input, &mut f, Some(&mut dx[2 * n..2 * n + nb]));
-        // Wheel–rail contact.
+        // Wheel–rail contact. Wheelset k's roll moment reads f at its own
+        // lateral coordinate only, where no contact force has been added yet.
         for k in 0..self.ws.len() {
             let w = &self.ws[k];
             let c = self.contact(k, x, input, self.roll_moment(k, &f, input));
+            each(k, &c, &f)?;
             f[w.iy] += c.lateral;
             f[w.iy + 1] += c.yaw;
             dx[2 * n + nb + k] = c.spin_accel;
@@ -682,6 +715,7 @@ impl NonlinearModel {
                 *v = 0.0;
             }
         }
+        Ok(())
     }
 
     /// Generalised forces of everything but the wheel–rail contact: the
@@ -803,6 +837,17 @@ impl NonlinearModel {
     /// lateral displacement beyond the contact table, or a wheel whose
     /// vertical load is not positive (wheel lift, possible with `load_height`).
     pub fn validity(&self, x: &[f64], input: &Inputs) -> Result<(), Validity> {
+        self.check_state_and_inputs(x, input)?;
+        let f = self.forces_for_loads(x, input);
+        for k in 0..self.ws.len() {
+            let c = self.contact(k, x, input, self.roll_moment(k, &f, input));
+            self.check_wheelset(k, x, input, &c, &f)?;
+        }
+        Ok(())
+    }
+
+    /// The checks of [`NonlinearModel::validity`] that need no contact.
+    fn check_state_and_inputs(&self, x: &[f64], input: &Inputs) -> Result<(), Validity> {
         if x.len() != self.n_states() {
             return Err(Validity::StateLength { found: x.len(), expected: self.n_states() });
         }
@@ -815,25 +860,27 @@ impl NonlinearModel {
         if !(input.mu >= 0.0 && input.mu.is_finite()) {
             return Err(Validity::Friction(input.mu));
         }
-        let f = self.forces_for_loads(x, input);
-        for k in 0..self.ws.len() {
-            let psi = x[self.ws[k].iy + 1];
-            if psi.abs() > MAX_YAW {
-                return Err(Validity::Yaw { wheelset: k + 1, psi });
-            }
-            let c = self.contact(k, x, input, self.roll_moment(k, &f, input));
-            if !c.in_range {
-                let wi = input.wheelsets.get(k).copied().unwrap_or_default();
-                return Err(Validity::BeyondTable {
-                    wheelset: k + 1,
-                    offset: (x[self.ws[k].iy] - wi.y0).abs(),
-                    ymax: self.table_of(k).map_or(0.0, |t| t.ymax()),
-                });
-            }
-            for (side, w) in [(Side::Left, &c.out.left), (Side::Right, &c.out.right)] {
-                if !(w.q > 0.0) {
-                    return Err(Validity::WheelLift { wheelset: k + 1, side, load: w.q, roll_moment: self.roll_moment(k, &f, input) });
-                }
+        Ok(())
+    }
+
+    /// The checks of [`NonlinearModel::validity`] on wheelset k, its contact
+    /// `c` computed with the suspension forces `f`.
+    fn check_wheelset(&self, k: usize, x: &[f64], input: &Inputs, c: &Contact, f: &[f64; MAX_COORDS]) -> Result<(), Validity> {
+        let psi = x[self.ws[k].iy + 1];
+        if psi.abs() > MAX_YAW {
+            return Err(Validity::Yaw { wheelset: k + 1, psi });
+        }
+        if !c.in_range {
+            let wi = input.wheelsets.get(k).copied().unwrap_or_default();
+            return Err(Validity::BeyondTable {
+                wheelset: k + 1,
+                offset: (x[self.ws[k].iy] - wi.y0).abs(),
+                ymax: self.table_of(k).map_or(0.0, |t| t.ymax()),
+            });
+        }
+        for (side, w) in [(Side::Left, &c.out.left), (Side::Right, &c.out.right)] {
+            if !(w.q > 0.0) {
+                return Err(Validity::WheelLift { wheelset: k + 1, side, load: w.q, roll_moment: self.roll_moment(k, f, input) });
             }
         }
         Ok(())
