@@ -53,61 +53,54 @@ const FAST_BELOW: f64 = 1e8;
 /// same digits, so the same text as core's formatting, several times
 /// faster.
 fn push_exponential(buf: &mut Vec<u8>, text: &str) {
-    let bytes = text.as_bytes();
-    let (negative, body) = match bytes.first() {
-        Some(b'-') => (true, &bytes[1..]),
-        _ => (false, bytes),
-    };
+    let mut body = text.as_bytes();
+    if let [b'-', rest @ ..] = body {
+        buf.push(b'-');
+        body = rest;
+    }
     let (mantissa, exponent) = match body.iter().position(|&b| b == b'e') {
         Some(e) => (&body[..e], parse_exponent(&body[e + 1..])),
         None => (body, 0),
     };
     let point = mantissa.iter().position(|&b| b == b'.').unwrap_or(mantissa.len());
-    // Every digit in order, the point dropped; the first significant one
-    // fixes the decimal exponent.
-    let all = mantissa.iter().copied().filter(|b| b.is_ascii_digit());
-    let mut significant = [0u8; 40];
-    let (mut len, mut leading) = (0usize, 0i32);
-    for d in all {
-        if len == 0 && d == b'0' {
-            leading += 1;
-        } else if len < significant.len() {
-            significant[len] = d;
-            len += 1;
-        }
-    }
-    while len > 1 && significant[len - 1] == b'0' {
-        len -= 1;
-    }
-    if negative {
-        buf.push(b'-');
-    }
-    if len == 0 {
+    let (int, frac) = (&mantissa[..point], mantissa.get(point + 1..).unwrap_or(&[]));
+    // The significant digits are `head` then `tail` (the integer part and
+    // the fraction, or the fraction's digits after its leading zeros when
+    // the integer part is 0), trailing zeros dropped; the first fixes the
+    // decimal exponent.
+    let strip = |d: &[u8]| -> usize { d.iter().rposition(|&b| b != b'0').map_or(0, |k| k + 1) };
+    let (head, tail, exp) = if int.first().is_some_and(|&b| b != b'0') {
+        let tail = &frac[..strip(frac)];
+        let head = if tail.is_empty() { &int[..strip(int)] } else { int };
+        (head, tail, point as i32 - 1 + exponent)
+    } else {
+        let zeros = frac.iter().take_while(|&&b| b == b'0').count();
+        let digits = &frac[zeros..];
+        (&digits[..strip(digits)], &[][..], -(zeros as i32) - 1 + exponent)
+    };
+    let Some((&first, rest)) = head.split_first() else {
         buf.extend_from_slice(b"0e0");
         return;
-    }
-    let exp = point as i32 - 1 - leading + exponent;
-    buf.push(significant[0]);
-    if len > 1 {
+    };
+    buf.push(first);
+    if !rest.is_empty() || !tail.is_empty() {
         buf.push(b'.');
-        buf.extend_from_slice(&significant[1..len]);
+        buf.extend_from_slice(rest);
+        buf.extend_from_slice(tail);
     }
     buf.push(b'e');
-    let mut ints = [0u8; 8];
-    let mut k = ints.len();
-    let mut e = exp.unsigned_abs();
-    loop {
-        k -= 1;
-        ints[k] = b'0' + (e % 10) as u8;
-        e /= 10;
-        if e == 0 {
-            break;
-        }
-    }
     if exp < 0 {
         buf.push(b'-');
     }
-    buf.extend_from_slice(&ints[k..]);
+    // |exp| ≤ 324 for an f64.
+    let e = exp.unsigned_abs();
+    if e >= 100 {
+        buf.push(b'0' + (e / 100) as u8);
+    }
+    if e >= 10 {
+        buf.push(b'0' + (e / 10 % 10) as u8);
+    }
+    buf.push(b'0' + (e % 10) as u8);
 }
 
 /// The decimal exponent after an `e` (`+35`, `-8`, `7`).
@@ -125,7 +118,8 @@ mod tests {
     use super::*;
 
     /// Against core's `{:e}` on four million f64 of random bits (every
-    /// exponent and sign, subnormals included) and on decimal-looking
+    /// exponent and sign, subnormals included), two million of random
+    /// mantissa between 1e-12 and 1e8, and on decimal-looking
     /// numbers (trailing zeros, integers, powers of ten, halves), through
     /// the row writer: the same text, and every number reads back exactly.
     #[test]
@@ -141,6 +135,14 @@ mod tests {
         for k in -30..=30 {
             let p = 10f64.powi(k);
             values.extend([p, -p, 1.5 * p, 123.0 * p, 0.1 * p + 0.2 * p, (k as f64) * 1000.0, 2f64.powi(3 * k)]);
+        }
+        // Two million in the range a simulation's outputs take (1e-12 to
+        // 1e8, where zmij writes fixed notation), of random mantissa.
+        for _ in 0..2_000_000 {
+            let r = next();
+            let mag = 10f64.powf(-12.0 + 20.0 * (r >> 11) as f64 / (1u64 << 53) as f64);
+            let m = 1.0 + (next() >> 12) as f64 / (1u64 << 52) as f64;
+            values.push(if r & 1 == 0 { mag * m } else { -mag * m });
         }
         values.extend([0.0, -0.0, f64::MIN_POSITIVE, 5e-324, f64::MAX, f64::MIN, 1e16, 1e15, 9.99e13, 1658206780088562.3, f64::NAN]);
         let mut w = RowWriter::default();
