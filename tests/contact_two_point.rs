@@ -117,7 +117,7 @@ fn load_moves_onto_the_flange_through_two_point_contact() {
         // (cos δ as the model reads it: interpolated with the table's points.)
         let pts = lean.eval(y)[0];
         let expected_normal = l.flange_load / pts.flange.cos_delta + (l.q - l.flange_load) / pts.tread.cos_delta;
-        assert!((l.normal - expected_normal).abs() < 1e-9 * l.normal, "N {} vs {expected_normal} at y = {y}", l.normal);
+        assert!((l.normal - expected_normal).abs() < 1e-12 * l.normal, "N {} vs {expected_normal} at y = {y}", l.normal);
         assert!((l.q - q).abs() < 1e-9 * q);
     }
     assert!(last_share > 1.0 - 1e-9, "the flange side carries all before the next jump at {next}: {last_share}");

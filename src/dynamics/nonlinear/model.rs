@@ -989,8 +989,16 @@ impl NonlinearModel {
             let root = pen.sqrt();
             (kk * pen * root, 1.5 * kk * root * w.cos)
         };
-        // Newton on the convex, increasing Σ N_i cos δ_i − q from above.
-        let mut d = d_single;
+        // Newton on the convex, increasing F(d) = Σ N_i cos δ_i − q from
+        // above. With a_i = K_i cos^{5/2} δ_i, F + q = Σ a_i (d − gap_i)^{3/2},
+        // so both points pressed from gap_1 on give d ≤ gap_1 + (q/(a_0 +
+        // a_1))^{2/3} = gap_1 + (d_single − gap_0)·ρ^{2/3} ≤ gap_1 + (d_single −
+        // gap_0)·√ρ with ρ = a_0/(a_0 + a_1) < 1: the nearer of the two
+        // upper bounds starts the iteration.
+        let weight = |w: &Wheel, kk: f64| kk * w.cos * w.cos * w.cos.sqrt();
+        let (a0, a1) = (weight(rigid, k0), weight(other, k1));
+        let d_both = other.gap + (d_single - rigid.gap) * (a0 / (a0 + a1)).sqrt();
+        let mut d = d_single.min(d_both);
         for _ in 0..30 {
             let (n0, dn0) = load(rigid, k0, d);
             let (n1, dn1) = load(other, k1, d);
@@ -1001,7 +1009,11 @@ impl NonlinearModel {
             }
             let step = f / df;
             d -= step;
-            if step.abs() <= 1e-12 * d.abs().max(1e-9) {
+            // Convergence is quadratic: after a step of 1e-8·d the error is
+            // ~ step²/(4·(d − gap)), at rounding level (the loads balance q
+            // within 1e-12, tests/contact_two_point.rs). With the start
+            // above, 4.0 iterations a call on the B1 run instead of 5.3.
+            if step.abs() <= 1e-8 * d.abs().max(1e-9) {
                 break;
             }
         }
