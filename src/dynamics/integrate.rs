@@ -91,6 +91,9 @@ pub struct Dopri5 {
     sample: Vec<f64>,
     h: f64,
     fsal_valid: bool,
+    /// `k[0]` holds the derivative at the next call's start, given by the
+    /// caller ([`Dopri5::set_start_derivative`]).
+    start_given: bool,
     abs_scale: Vec<f64>,
     /// Steps taken (accepted and rejected) since construction.
     pub steps: u64,
@@ -106,6 +109,7 @@ impl Dopri5 {
             sample: Vec::new(),
             h: 0.0,
             fsal_valid: false,
+            start_given: false,
             abs_scale: vec![1.0; n],
             steps: 0,
         }
@@ -137,6 +141,19 @@ impl Dopri5 {
     pub fn restart(&mut self) {
         self.h = 0.0;
         self.fsal_valid = false;
+        self.start_given = false;
+    }
+
+    /// Gives the derivative f(t0, x) at the start of the next call, which
+    /// then does not evaluate it: for a caller that already has it (the
+    /// derivative at the end of its last step, when nothing changed since).
+    /// It must be exactly what `f` returns there; a slice of another length
+    /// is ignored. Used by the next call only.
+    pub fn set_start_derivative(&mut self, dx: &[f64]) {
+        if dx.len() == self.k[0].len() {
+            self.k[0].copy_from_slice(dx);
+            self.start_given = true;
+        }
     }
 
     /// Integrates `f` (ẋ = f(t, x)) from `t0` to `t1`, updating `x`.
@@ -244,14 +261,18 @@ impl Dopri5 {
         F: FnMut(f64, &[f64], &mut [f64]),
         H: FnMut(&mut Self, f64, f64, &[f64]) -> bool,
     {
+        let given = std::mem::take(&mut self.start_given);
         let n = x.len();
         let span = t1 - t0;
         if span <= 0.0 {
             return Ok(false);
         }
         // The stored derivative belongs to the state at the end of the last
-        // call, which is only valid if the caller did not touch x; re-evaluate.
-        f(t0, x, &mut self.k[0]);
+        // call, which is only valid if the caller did not touch x; re-evaluate
+        // unless the caller gave it.
+        if !given || x.len() != self.k[0].len() {
+            f(t0, x, &mut self.k[0]);
+        }
         self.fsal_valid = true;
         if self.h <= 0.0 || !self.h.is_finite() {
             self.h = initial_step(x, &self.k[0], span, tol, &self.abs_scale);
@@ -383,6 +404,65 @@ mod tests {
         let wd = w * (1.0 - z * z).sqrt();
         let exact = (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin());
         assert!((x[0] - exact).abs() < 1e-7, "{} vs {}", x[0], exact);
+    }
+
+    /// A start derivative given by the caller replaces the call's first
+    /// evaluation and nothing else: over 100 calls of 1 ms on the damped
+    /// oscillator, giving f(t0, x) before each call leaves every state bit
+    /// for bit and saves exactly one evaluation a call; a call over an empty
+    /// interval uses it up (the next one evaluates again).
+    #[test]
+    fn a_given_start_derivative_saves_the_first_evaluation_only() {
+        let (w, z) = (2.0 * std::f64::consts::PI * 5.0, 0.05);
+        let rhs = move |x: &[f64], d: &mut [f64]| {
+            d[0] = x[1];
+            d[1] = -w * w * x[0] - 2.0 * z * w * x[1];
+        };
+        let tol = Tolerance { rel: 1e-8, abs: 1e-11 };
+        let (mut plain, mut given) = (Dopri5::new(2), Dopri5::new(2));
+        let (mut xp, mut xg) = (vec![1.0, 0.0], vec![1.0, 0.0]);
+        let (mut np, mut ng) = (0usize, 0usize);
+        for k in 0..100 {
+            let (t0, t1) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
+            plain
+                .integrate(
+                    &mut |_t: f64, x: &[f64], d: &mut [f64]| {
+                        np += 1;
+                        rhs(x, d)
+                    },
+                    t0,
+                    t1,
+                    &mut xp,
+                    tol,
+                )
+                .unwrap();
+            let mut d0 = [0.0; 2];
+            rhs(&xg, &mut d0);
+            given.set_start_derivative(&d0);
+            given
+                .integrate(
+                    &mut |_t: f64, x: &[f64], d: &mut [f64]| {
+                        ng += 1;
+                        rhs(x, d)
+                    },
+                    t0,
+                    t1,
+                    &mut xg,
+                    tol,
+                )
+                .unwrap();
+            assert_eq!((xp[0].to_bits(), xp[1].to_bits()), (xg[0].to_bits(), xg[1].to_bits()), "call {k}");
+        }
+        assert_eq!(np, ng + 100);
+        // Given, then an empty interval: the next call evaluates its start.
+        given.set_start_derivative(&[f64::NAN, f64::NAN]);
+        given.integrate(&mut |_t: f64, x: &[f64], d: &mut [f64]| rhs(x, d), 0.1, 0.1, &mut xg, tol).unwrap();
+        given.integrate(&mut |_t: f64, x: &[f64], d: &mut [f64]| rhs(x, d), 0.1, 0.101, &mut xg, tol).unwrap();
+        assert!(xg.iter().all(|v| v.is_finite()), "{xg:?}");
+        // A slice of another length is ignored.
+        given.set_start_derivative(&[f64::NAN]);
+        given.integrate(&mut |_t: f64, x: &[f64], d: &mut [f64]| rhs(x, d), 0.101, 0.102, &mut xg, tol).unwrap();
+        assert!(xg.iter().all(|v| v.is_finite()), "{xg:?}");
     }
 
     /// Samples from the continuous extension: every 1 ms of the damped

@@ -244,6 +244,8 @@ pub struct Simulation {
     /// (`work.dx`, `work.wi`) were computed at the end of the step just
     /// taken, for `compute_outputs` to take instead of computing them again.
     evaluated: bool,
+    /// The derivative at the end of the last nonlinear step.
+    end: EndDerivative,
     /// Least-damped eigenvalue at `stability_speed` (re 1/s, frequency Hz),
     /// computed only when a stability output is read.
     least_damped: (f64, f64),
@@ -320,6 +322,51 @@ struct Work {
     abs_scale: Vec<f64>,
 }
 
+/// The nonlinear model's derivative at the end of the last step, with the
+/// model, state and inputs it belongs to: the next step starts from it
+/// instead of evaluating its start again when that start is the same state
+/// with the same inputs, bit for bit (an internal track and inputs the host
+/// left alone; the derivative is a function of these alone).
+#[derive(Debug, Clone, Default)]
+struct EndDerivative {
+    model: Option<Arc<NonlinearModel>>,
+    x: Vec<f64>,
+    wi: Vec<WheelsetInput>,
+    act: Vec<f64>,
+    speed: f64,
+    mu: f64,
+    dx: Vec<f64>,
+    /// Steps that started from it (a count for tests and benchmarks).
+    reused: u64,
+}
+
+impl EndDerivative {
+    fn store(&mut self, model: &Arc<NonlinearModel>, x: &[f64], wi: &[WheelsetInput], act: &[f64], speed: f64, mu: f64, dx: &[f64]) {
+        self.model = Some(model.clone());
+        (self.speed, self.mu) = (speed, mu);
+        for (to, from) in [(&mut self.x, x), (&mut self.act, act), (&mut self.dx, dx)] {
+            to.clear();
+            to.extend_from_slice(from);
+        }
+        self.wi.clear();
+        self.wi.extend_from_slice(wi);
+    }
+
+    /// The stored derivative, if it belongs to `model` at `x` with these inputs.
+    fn get(&self, model: &Arc<NonlinearModel>, x: &[f64], wi: &[WheelsetInput], act: &[f64], speed: f64, mu: f64) -> Option<&[f64]> {
+        let bits = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits());
+        let input = |w: &WheelsetInput| [w.y0, w.kappa, w.cant, w.torque, w.steer_torque];
+        let same = self.model.as_ref().is_some_and(|m| Arc::ptr_eq(m, model))
+            && speed.to_bits() == self.speed.to_bits()
+            && mu.to_bits() == self.mu.to_bits()
+            && bits(x, &self.x)
+            && bits(act, &self.act)
+            && wi.len() == self.wi.len()
+            && wi.iter().zip(&self.wi).all(|(a, b)| bits(&input(a), &input(b)));
+        same.then_some(&self.dx[..])
+    }
+}
+
 impl Simulation {
     /// Builds the simulation of `desc` with its start values; relative paths
     /// in the file are taken from the current folder.
@@ -371,6 +418,7 @@ impl Simulation {
             outputs_dirty: true,
             accel_dirty: true,
             evaluated: false,
+            end: EndDerivative::default(),
             least_damped: (f64::NAN, f64::NAN),
             stability_speed: f64::NAN,
             nonlinear: None,
@@ -718,19 +766,19 @@ impl Simulation {
 
     /// The nonlinear model's step (the stiff integrator where the solver
     /// settings ask for it), then the validity check at the step's end.
-    fn step_nonlinear(&mut self, nl: &NonlinearModel, t: f64, h: f64, v: f64, tol: Tolerance) -> Result<StepOutcome, SimError> {
+    fn step_nonlinear(&mut self, nl: &Arc<NonlinearModel>, t: f64, h: f64, v: f64, tol: Tolerance) -> Result<StepOutcome, SimError> {
         let mu = self.input_at(self.idx.mu);
         let s0 = self.state.distance;
         self.fill_wheelset_inputs();
         let implicit = self.desc.solver.implicit_at(v);
-        let Simulation { work, state, offsets, track, solver, stiff, .. } = self;
+        let Simulation { work, state, offsets, track, solver, stiff, end, .. } = self;
         let Work { x, wi, base, cursor, act, abs_scale, .. } = work;
         x.copy_from_slice(&state.x);
         nl.abs_tolerance_scales(v, abs_scale);
         wi.copy_from_slice(base);
         let (history, track) = (&state.history, track.as_deref());
-        let mut rhs = |tt: f64, x: &[f64], dx: &mut [f64]| {
-            let s = s0 + v * (tt - t);
+        // The inputs with the leader at distance s.
+        let inputs_at = |wi: &mut [WheelsetInput], cursor: &mut [usize], s: f64| {
             for (k, ((w, b), off)) in wi.iter_mut().zip(base.iter()).zip(offsets.iter()).enumerate() {
                 w.y0 = alignment_near(history, s - off, &mut cursor[k]);
                 if let Some(tr) = track {
@@ -740,6 +788,16 @@ impl Simulation {
                     w.cant = b.cant + p.cant;
                 }
             }
+        };
+        if !implicit {
+            inputs_at(wi, cursor, s0 + v * (t - t));
+            if let Some(dx) = end.get(nl, x, wi, act, v, mu) {
+                solver.set_start_derivative(dx);
+                end.reused += 1;
+            }
+        }
+        let mut rhs = |tt: f64, x: &[f64], dx: &mut [f64]| {
+            inputs_at(wi, cursor, s0 + v * (tt - t));
             nl.rhs(x, &Inputs { speed: v, mu, wheelsets: wi, actuators: act }, dx);
         };
         let result = if implicit {
@@ -767,6 +825,7 @@ impl Simulation {
             return Ok(StepOutcome::Terminated(Termination::Invalid { time: t + h, reason }));
         }
         self.evaluated = true;
+        self.end.store(nl, &self.work.x, &self.work.wi, &self.work.act, v, mu, &self.work.dx);
         Ok(self.complete_step(t, h, v))
     }
 
@@ -1140,6 +1199,48 @@ impl Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The derivative at a step's end starts the next step when nothing
+    /// changed in between. The three-axle vehicle over a curve entry of its
+    /// own track (inputs that move with the distance only): every step but
+    /// the first starts from it, and every state is bit for bit that of the
+    /// same run made to evaluate each start; an alignment input the host
+    /// changes at every step makes each step evaluate its start again.
+    #[test]
+    fn a_step_starts_from_the_last_ones_end_derivative_when_nothing_changed() {
+        use crate::track::{Track, TransitionShape};
+        let desc = crate::vehicle::load(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/vehicles/three-axle-nonlinear.toml")).unwrap();
+        let start = || {
+            let mut s = Simulation::new(desc.clone()).unwrap();
+            s.set_track(Track::curve_entry(8.0, 20.0, 400.0, 0.05, TransitionShape::Cubic).unwrap());
+            s.set_real(s.vr("wheelset[1].y_start").unwrap(), 2e-3).unwrap();
+            s.set_real(s.vr("V").unwrap(), 40.0).unwrap();
+            s.initialize().unwrap();
+            s
+        };
+        let (mut a, mut b) = (start(), start());
+        let h = 1e-3;
+        let steps = 500;
+        for k in 0..steps {
+            b.end.model = None;
+            for s in [&mut a, &mut b] {
+                assert_eq!(s.do_step(k as f64 * h, h).unwrap(), StepOutcome::Completed, "step {k}");
+            }
+            let bits = |s: &Simulation| s.state.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&a), bits(&b), "step {k}");
+        }
+        // The leading wheelsets entered the transition: the inputs changed
+        // along the run.
+        assert!(a.work.wi[0].kappa > 0.0 && a.work.wi[1].kappa > 0.0, "{:?}", a.work.wi);
+        assert_eq!((a.end.reused, b.end.reused), (steps as u64 - 1, 0));
+        let mut c = start();
+        let y0 = c.vr("track.y0").unwrap();
+        for k in 0..50 {
+            c.set_real(y0, 1e-5 * (k + 1) as f64).unwrap();
+            assert_eq!(c.do_step(k as f64 * h, h).unwrap(), StepOutcome::Completed);
+        }
+        assert_eq!(c.end.reused, 0);
+    }
 
     /// A step whose outputs are not finite never completes. No valid input
     /// gets there (the nonlinear model's validity check refuses a NaN μ
