@@ -612,11 +612,14 @@ fn weight_transfer_balances_with_profile_levers() {
 /// `evaluate` (what the simulation calls at the end of a step: one contact
 /// evaluation for the checks, the outputs and the derivative) against the
 /// three separate calls it replaces, on a vehicle built here (the two-axle
-/// car with a load height, its axles on S1002/UIC60 and on coned wheels) at
-/// states across the two-point band, in flange contact, beyond the table, at
-/// too large a yaw and with a lifted wheel: the same verdict as `validity`
-/// (the same variant and fields), and when valid `rhs`'s derivative and
-/// `outputs`' quantities bit for bit.
+/// car with a load height, its axles on S1002/UIC60 and on coned wheels):
+/// at states across the two-point band and in flange contact it is valid
+/// and gives `rhs`'s derivative and `outputs`' quantities bit for bit; a
+/// state beyond the table, a yaw beyond MAX_YAW, a lifted wheel, a NaN
+/// state, a speed of 0, a negative friction coefficient and a state of the
+/// wrong length each give the verdict of its kind (the one `validity` gave
+/// before the two shared their checks: the yaw before the contact, the
+/// table's range before the loads), equal to `validity`'s.
 #[test]
 fn evaluate_is_validity_rhs_and_outputs_from_one_contact_evaluation() {
     let dir = &data_common::profiles_dir();
@@ -625,41 +628,75 @@ fn evaluate_is_validity_rhs_and_outputs_from_one_contact_evaluation() {
     let profiles =
         ContactSpec { load_height: Some(1.8), ..spec("shen-hedrick-elkins", Some(("MBench_S1002_v3.prw", "MBench_UIC60_v3.prr"))) };
     let coned = ContactSpec { load_height: Some(1.8), flange_clearance: 0.05, ..spec("linear", None) };
-    let mut verdicts = (0, 0);
-    for sp in [profiles, coned] {
+    for (with_table, sp) in [(true, profiles), (false, coned)] {
         let m = NonlinearModel::new(&asm, &sp, dir).unwrap();
         let (n, ns, nw) = (m.n_coords(), m.n_states(), asm.wheelsets.len());
         let (iy0, iy1) = (asm.wheelsets[0].iy, asm.wheelsets[1].iy);
-        // (lateral offset of the leading axle, its yaw, curvature).
+        let bits = |v: &[f64]| v.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
+        // The expected verdict's kind.
+        #[derive(Debug, PartialEq)]
+        enum Kind {
+            Valid,
+            Beyond,
+            Yaw,
+            Lift,
+            NonFinite,
+            Speed,
+            Friction,
+            Length,
+        }
+        let kind = |v: &Result<(), Validity>| match v {
+            Ok(()) => Kind::Valid,
+            Err(Validity::BeyondTable { wheelset: 1, .. }) => Kind::Beyond,
+            Err(Validity::Yaw { wheelset: 1, .. }) => Kind::Yaw,
+            Err(Validity::WheelLift { wheelset: 1, side: Side::Left, .. }) => Kind::Lift,
+            Err(Validity::NonFiniteState { index }) if *index == iy0 => Kind::NonFinite,
+            Err(Validity::Speed(_)) => Kind::Speed,
+            Err(Validity::Friction(_)) => Kind::Friction,
+            Err(Validity::StateLength { .. }) => Kind::Length,
+            Err(other) => panic!("unexpected verdict {other:?}"),
+        };
+        // (lateral offset of the leading axle, its yaw, curvature, speed,
+        // friction, the verdict). Beyond the table (20 mm) only with one:
+        // the coned geometry's flange spring has no range. The yaw beyond
+        // MAX_YAW and the lifted wheel at 6 m/s² come with a displacement
+        // beyond the table: the yaw is checked first, the table's range
+        // before the wheel loads.
+        let beyond = if with_table { Kind::Beyond } else { Kind::Valid };
         let cases = [
-            (0.0, 0.0, 0.0),
-            (0.2e-3, 1e-3, 0.0),
-            (-0.35e-3, -2e-3, 1.0 / 1500.0),
-            (4e-3, 0.5e-3, 1.0 / 600.0),
-            (6.5e-3, 0.0, 0.0),
-            (0.02, 0.0, 0.0),
-            (1e-3, 0.5, 0.0),
-            (0.0, 0.0, 6.0 / 900.0),
+            (0.0, 0.0, 0.0, 30.0, 0.3, Kind::Valid),
+            (0.2e-3, 1e-3, 0.0, 30.0, 0.3, Kind::Valid),
+            (-0.35e-3, -2e-3, 1.0 / 1500.0, 30.0, 0.3, Kind::Valid),
+            (4e-3, 0.5e-3, 1.0 / 600.0, 30.0, 0.3, Kind::Valid),
+            (6.5e-3, 0.0, 0.0, 30.0, 0.3, Kind::Valid),
+            (0.02, 0.0, 0.0, 30.0, 0.3, beyond),
+            (0.02, 0.5, 0.0, 30.0, 0.3, Kind::Yaw),
+            (0.0, 0.0, 6.0 / 900.0, 30.0, 0.3, Kind::Lift),
+            (if with_table { 0.02 } else { 0.0 }, 0.0, 6.0 / 900.0, 30.0, 0.3, if with_table { Kind::Beyond } else { Kind::Lift }),
+            (f64::NAN, 0.0, 0.0, 30.0, 0.3, Kind::NonFinite),
+            (0.0, 0.0, 0.0, 0.0, 0.3, Kind::Speed),
+            (0.0, 0.0, 0.0, 30.0, -0.1, Kind::Friction),
         ];
-        for (y, psi, kappa) in cases {
+        for (y, psi, kappa, speed, mu, expected) in cases {
             let mut x: Vec<f64> = (0..ns).map(|i| 1e-5 * ((i * 7 % 11) as f64 - 5.0)).collect();
             (x[iy0], x[iy0 + 1], x[iy1]) = (y, psi, 0.5 * y);
             x[n + iy0] = 0.01;
             let ws = vec![WheelsetInput { kappa, y0: 1e-4, ..WheelsetInput::default() }; nw];
-            let inp = Inputs { speed: 30.0, mu: 0.3, wheelsets: &ws, actuators: &[] };
+            let inp = Inputs { speed, mu, wheelsets: &ws, actuators: &[] };
             let (mut dx, mut dx1) = (vec![0.0; ns], vec![7.0; ns]);
             let (mut out, mut out1) = (vec![WheelsetOutput::default(); nw], vec![WheelsetOutput::default(); nw]);
             let verdict = m.evaluate(&x, &inp, &mut dx1, &mut out1);
-            assert_eq!(verdict, m.validity(&x, &inp), "y = {y}, ψ = {psi}, κ = {kappa}");
+            let case = format!("y = {y}, ψ = {psi}, κ = {kappa}, V = {speed}, μ = {mu}, table {with_table}");
+            assert_eq!(kind(&verdict), expected, "{case}: {verdict:?}");
+            assert_eq!(verdict, m.validity(&x, &inp), "{case}");
+            // A derivative slice too short for the state: the checks alone.
+            assert_eq!(m.evaluate(&x, &inp, &mut [0.0; 3], &mut out1.clone()), verdict, "{case}, short dx");
             if verdict.is_ok() {
-                verdicts.0 += 1;
                 m.rhs(&x, &inp, &mut dx);
                 m.outputs(&x, &inp, &mut out);
-                let bits = |v: &[f64]| v.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
-                assert_eq!(bits(&dx1), bits(&dx), "derivative at y = {y}, ψ = {psi}");
-                assert_eq!(out1, out, "outputs at y = {y}, ψ = {psi}");
-            } else {
-                verdicts.1 += 1;
+                assert_eq!(bits(&dx1), bits(&dx), "derivative at {case}");
+                // Debug text tells −0.0 from 0.0 (PartialEq does not).
+                assert_eq!(format!("{out1:?}"), format!("{out:?}"), "outputs at {case}");
             }
         }
         // A state of the wrong length is refused as by `validity`.
@@ -668,9 +705,8 @@ fn evaluate_is_validity_rhs_and_outputs_from_one_contact_evaluation() {
         let short = vec![0.0; ns - 1];
         let mut dx = vec![0.0; ns];
         let mut out = vec![WheelsetOutput::default(); nw];
-        assert_eq!(m.evaluate(&short, &inp, &mut dx, &mut out), m.validity(&short, &inp));
-        assert!(m.validity(&short, &inp).is_err());
+        let verdict = m.evaluate(&short, &inp, &mut dx, &mut out);
+        assert_eq!(kind(&verdict), Kind::Length);
+        assert_eq!(verdict, m.validity(&short, &inp));
     }
-    // Both verdicts were seen (valid states and each kind of invalid one).
-    assert!(verdicts.0 >= 8 && verdicts.1 >= 4, "{verdicts:?}");
 }

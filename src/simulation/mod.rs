@@ -341,30 +341,39 @@ struct EndDerivative {
 }
 
 impl EndDerivative {
-    fn store(&mut self, model: &Arc<NonlinearModel>, x: &[f64], wi: &[WheelsetInput], act: &[f64], speed: f64, mu: f64, dx: &[f64]) {
+    fn store(&mut self, model: &Arc<NonlinearModel>, x: &[f64], input: &Inputs, dx: &[f64]) {
         self.model = Some(model.clone());
-        (self.speed, self.mu) = (speed, mu);
-        for (to, from) in [(&mut self.x, x), (&mut self.act, act), (&mut self.dx, dx)] {
+        (self.speed, self.mu) = (input.speed, input.mu);
+        for (to, from) in [(&mut self.x, x), (&mut self.act, input.actuators), (&mut self.dx, dx)] {
             to.clear();
             to.extend_from_slice(from);
         }
         self.wi.clear();
-        self.wi.extend_from_slice(wi);
+        self.wi.extend_from_slice(input.wheelsets);
     }
 
-    /// The stored derivative, if it belongs to `model` at `x` with these inputs.
-    fn get(&self, model: &Arc<NonlinearModel>, x: &[f64], wi: &[WheelsetInput], act: &[f64], speed: f64, mu: f64) -> Option<&[f64]> {
-        let bits = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits());
-        let input = |w: &WheelsetInput| [w.y0, w.kappa, w.cant, w.torque, w.steer_torque];
-        let same = self.model.as_ref().is_some_and(|m| Arc::ptr_eq(m, model))
+    /// Whether it belongs to `model` at `x` with these speed, friction and
+    /// actuator forces (the wheelset inputs are [`EndDerivative::derivative_for`]'s).
+    fn matches_state(&self, model: &Arc<NonlinearModel>, x: &[f64], act: &[f64], speed: f64, mu: f64) -> bool {
+        self.model.as_ref().is_some_and(|m| Arc::ptr_eq(m, model))
             && speed.to_bits() == self.speed.to_bits()
             && mu.to_bits() == self.mu.to_bits()
-            && bits(x, &self.x)
-            && bits(act, &self.act)
-            && wi.len() == self.wi.len()
-            && wi.iter().zip(&self.wi).all(|(a, b)| bits(&input(a), &input(b)));
+            && same_bits(x, &self.x)
+            && same_bits(act, &self.act)
+    }
+
+    /// The stored derivative if, besides [`EndDerivative::matches_state`],
+    /// the wheelset inputs are these.
+    fn derivative_for(&self, wi: &[WheelsetInput]) -> Option<&[f64]> {
+        let input = |w: &WheelsetInput| [w.y0, w.kappa, w.cant, w.torque, w.steer_torque];
+        let same = wi.len() == self.wi.len() && wi.iter().zip(&self.wi).all(|(a, b)| same_bits(&input(a), &input(b)));
         same.then_some(&self.dx[..])
     }
+}
+
+/// Whether `a` and `b` hold the same numbers bit for bit.
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
 }
 
 impl Simulation {
@@ -789,9 +798,11 @@ impl Simulation {
                 }
             }
         };
-        if !implicit {
-            inputs_at(wi, cursor, s0 + v * (t - t));
-            if let Some(dx) = end.get(nl, x, wi, act, v, mu) {
+        // The start's inputs (the closure's at tt = t, where s = s0 exactly)
+        // are computed only when the rest already matches.
+        if !implicit && end.matches_state(nl, x, act, v, mu) {
+            inputs_at(wi, cursor, s0);
+            if let Some(dx) = end.derivative_for(wi) {
                 solver.set_start_derivative(dx);
                 end.reused += 1;
             }
@@ -825,7 +836,8 @@ impl Simulation {
             return Ok(StepOutcome::Terminated(Termination::Invalid { time: t + h, reason }));
         }
         self.evaluated = true;
-        self.end.store(nl, &self.work.x, &self.work.wi, &self.work.act, v, mu, &self.work.dx);
+        let input = Inputs { speed: v, mu, wheelsets: &self.work.wi, actuators: &self.work.act };
+        self.end.store(nl, &self.work.x, &input, &self.work.dx);
         Ok(self.complete_step(t, h, v))
     }
 
@@ -868,6 +880,8 @@ impl Simulation {
 
     /// Applies the parameter values to the description and rebuilds the model.
     fn prepare(&mut self) -> Result<(), SimError> {
+        // A model built again leaves nothing of the old one's to reuse.
+        self.end = EndDerivative::default();
         let mut desc = self.desc.clone();
         for (v, val) in self.vars.iter().zip(&self.state.values) {
             // A calculated parameter's formula stands: its value follows its

@@ -1009,11 +1009,12 @@ impl NonlinearModel {
             }
             let step = f / df;
             d -= step;
-            // Convergence is quadratic: after a step of 1e-8·d the error is
-            // ~ step²/(4·(d − gap)), at rounding level (the loads balance q
-            // within 1e-12, tests/contact_two_point.rs). With the start
-            // above, 4.0 iterations a call on the B1 run instead of 5.3.
-            if step.abs() <= 1e-8 * d.abs().max(1e-9) {
+            // With the start above, 4.9 iterations a call on the B1 run
+            // instead of 5.3. A stop at a step of 1e-8 of d (4.0 iterations,
+            // ≈ 1.5 % of a right-hand side) moved the 1e-6 runs' deviations
+            // from their 1e-9 runs by factors of 2–3 either way (BENCHMARKS,
+            // sixth round): no gain worth a looser solve.
+            if step.abs() <= 1e-12 * d.abs().max(1e-9) {
                 break;
             }
         }
