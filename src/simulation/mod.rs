@@ -1038,12 +1038,7 @@ impl Simulation {
     /// input under the leader, the remembered one under the others), into
     /// `work.y0`.
     fn current_alignments(&mut self) {
-        self.alignments_at(self.state.distance);
-    }
-
-    /// [`Simulation::current_alignments`] as they will be when the leader
-    /// has reached distance `s` with the current inputs.
-    fn alignments_at(&mut self, s: f64) {
+        let s = self.state.distance;
         let y0_now = self.state.values[self.idx.y0];
         for (k, off) in self.offsets.iter().enumerate() {
             let q = s - off;
