@@ -422,35 +422,21 @@ mod tests {
         let (mut plain, mut given) = (Dopri5::new(2), Dopri5::new(2));
         let (mut xp, mut xg) = (vec![1.0, 0.0], vec![1.0, 0.0]);
         let (mut np, mut ng) = (0usize, 0usize);
+        // One call from t0 to t1, counting the evaluations in `count`.
+        let counted = |solver: &mut Dopri5, x: &mut [f64], count: &mut usize, t0: f64, t1: f64| {
+            let mut f = |_t: f64, x: &[f64], d: &mut [f64]| {
+                *count += 1;
+                rhs(x, d)
+            };
+            solver.integrate(&mut f, t0, t1, x, tol).unwrap();
+        };
         for k in 0..100 {
             let (t0, t1) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
-            plain
-                .integrate(
-                    &mut |_t: f64, x: &[f64], d: &mut [f64]| {
-                        np += 1;
-                        rhs(x, d)
-                    },
-                    t0,
-                    t1,
-                    &mut xp,
-                    tol,
-                )
-                .unwrap();
+            counted(&mut plain, &mut xp, &mut np, t0, t1);
             let mut d0 = [0.0; 2];
             rhs(&xg, &mut d0);
             given.set_start_derivative(&d0);
-            given
-                .integrate(
-                    &mut |_t: f64, x: &[f64], d: &mut [f64]| {
-                        ng += 1;
-                        rhs(x, d)
-                    },
-                    t0,
-                    t1,
-                    &mut xg,
-                    tol,
-                )
-                .unwrap();
+            counted(&mut given, &mut xg, &mut ng, t0, t1);
             assert_eq!((xp[0].to_bits(), xp[1].to_bits()), (xg[0].to_bits(), xg[1].to_bits()), "call {k}");
         }
         assert_eq!(np, ng + 100);
